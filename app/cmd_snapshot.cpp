@@ -216,6 +216,7 @@ void addSnapshotCommand(CLI::App& root) {
     o.real.labels = o.dual.labels = !a->no_labels;
     o.real.table = o.dual.table = !a->no_table;
     o.dual.compress = !a->no_compress;
+    o.ids = false;  // the PNG needs only the labels' visibility
     render::validateSnapshotOptions(o);
     checkWritable(a->out);
     if (a->empty_scene) {

@@ -76,7 +76,9 @@ Json modelJson(const DualModel& m) {
                         {"face", h.face >= 0 ? Json(h.face) : Json(nullptr)},
                         {"faces", h.faces},
                         {"area", h.area}});
-  j["hull"] = Json{{"faces", std::move(hull)}, {"rest_facet", m.rest_hull_facet}};
+  j["hull"] = Json{{"faces", std::move(hull)},
+                   {"rest_facet", m.rest_hull_facet},
+                   {"source", m.hull_from_faces ? "faces" : "qhull"}};
   requireFinite(j, m.source);
   return j;
 }
@@ -106,7 +108,8 @@ std::string modelSummary(const DualModel& m) {
   o << "  vertices:  " << m.vertices.size() << "\n";
   o << "  edges:     " << m.edges.size() << " (" << concave << " concave)\n";
   o << "  hull:      " << m.hull.size() << " facets, " << on_hull << " faces on hull planes, "
-    << constructed << " constructed facets\n";
+    << constructed << " constructed facets"
+    << (m.hull_from_faces ? " (the object's own faces: it is convex)" : "") << "\n";
   o << "  object:    " << (m.convex ? "convex" : "not convex") << ", volume " << m.volume << "\n";
   o << "  origin:    volume centroid";
   if (m.frame.origin_shift > 0) o << ", moved by " << m.frame.origin_shift << " to keep every face plane clear";

@@ -85,6 +85,24 @@ Vec3 volumeCentroid(const TriangleMesh& m, double* volume) {
   return vol != 0 ? Vec3(ref + acc / vol) : ref;
 }
 
+// True when no triangle's neighbour across an edge rises above the triangle's plane by more
+// than `margin`: a cheap first test for convexity, before faces exist.
+bool noReflexEdge(const TriangleMesh& m, const HalfEdges& he, double margin) {
+  for (size_t t = 0; t < m.triangles.size(); ++t) {
+    const auto& T = m.triangles[t];
+    const Vec3& a = m.positions[size_t(T[0])];
+    const Vec3 n = (m.positions[size_t(T[1])] - a).cross(m.positions[size_t(T[2])] - a);
+    const double len = n.norm();
+    if (!(len > 0)) continue;
+    for (int k = 0; k < 3; ++k) {
+      const int tw = he.twin[3 * t + size_t(k)];
+      const int opposite = m.triangles[size_t(tw / 3)][size_t((tw % 3 + 2) % 3)];
+      if (n.dot(m.positions[size_t(opposite)] - a) > margin * len) return false;
+    }
+  }
+  return true;
+}
+
 // Point in a convex polygon (counter-clockwise about n), with margin inside.
 bool insideConvexPolygon(const std::vector<Vec3>& poly, const Vec3& n, const Vec3& p,
                          double margin) {
@@ -160,13 +178,16 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
   // The hull needs only the vertices: on large meshes qhull runs beside steps 1–3 (its own qhT,
   // so reentrant); an exception reaches get() below. Small ones build it in place: a thread
   // costs more there than it saves (CAD parts of a few thousand vertices take milliseconds).
+  // A surface with no reflex edge between its triangles may be convex: its hull then comes from
+  // its own faces (decided after step 3), and qhull runs only when that fails.
   const HullOptions hopt{tol.coplanar_angle, tol.coplanar_offset};
-  constexpr int kParallelHullVertices = 50000;
-  std::future<std::vector<HullFacet>> hull_job =
-      std::async(nv >= kParallelHullVertices ? std::launch::async : std::launch::deferred,
-                 [&fm, hopt] { return convexHull(fm.positions, hopt); });
-
   const HalfEdges he = buildHalfEdges(fm);
+  const bool maybe_convex = noReflexEdge(fm, he, tol.coplanar_offset * diag);
+  constexpr int kParallelHullVertices = 50000;
+  std::future<std::vector<HullFacet>> hull_job;
+  if (!maybe_convex)
+    hull_job = std::async(nv >= kParallelHullVertices ? std::launch::async : std::launch::deferred,
+                          [&fm, hopt] { return convexHull(fm.positions, hopt); });
 
   // ---- 1. Planar faces: grow regions of edge-adjacent coplanar triangles (§3.1, DESIGN.md).
   std::vector<Vec3> tri_n(nt);
@@ -361,7 +382,40 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
   double volume = 0;
   const Vec3 centroid = volumeCentroid(fm, &volume);
   model.volume = volume;
-  std::vector<HullFacet> hull_file = hull_job.get();
+  // Convex (§5.1): every edge between faces convex, every face one loop with the centroid
+  // strictly inside its plane. The faces are then the hull's facets, one per plane class.
+  bool convex_surface = maybe_convex;
+  for (int f = 0; f < nf && convex_surface; ++f)
+    convex_surface = loops_he[f].size() == 1 && plane[f].offset - plane[f].normal.dot(centroid) > off_tol;
+  for (int h = 0; h < 3 * nt && convex_surface; ++h) {
+    const int f = tri_face[h / 3], g = tri_face[he.twin[h] / 3];
+    if (f == g) continue;
+    const Vec3 dir = fm.positions[fm.triangles[h / 3][(h % 3 + 1) % 3]] - fm.positions[fm.triangles[h / 3][h % 3]];
+    convex_surface = plane[f].normal.cross(plane[g].normal).dot(dir) >= 0;
+  }
+  std::vector<HullFacet> hull_file;
+  if (convex_surface) {
+    std::vector<SurfacePlane> planes;
+    std::vector<int> of_class(nf, -1);
+    for (int f = 0; f < nf; ++f) {
+      int& k = of_class[size_t(plane_class[f])];
+      if (k < 0) {
+        k = int(planes.size());
+        planes.emplace_back();
+        planes.back().outward = plane[f].normal;
+      }
+      SurfacePlane& p = planes[size_t(k)];
+      p.faces.push_back(f);
+      for (int t : face_tris[f]) {
+        p.triangles.push_back(fm.triangles[t]);
+        p.points.insert(p.points.end(), fm.triangles[t].begin(), fm.triangles[t].end());
+      }
+    }
+    hull_file = hullOfConvexSurface(fm.positions, std::move(planes));
+    model.hull_from_faces = true;
+  } else {
+    hull_file = hull_job.valid() ? hull_job.get() : convexHull(fm.positions, hopt);
+  }
   const double clearance = tol.plane_clearance * diag;
   Vec3 origin = centroid;
   if (options.origin_in_file) {
@@ -403,11 +457,12 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
     // Candidates: facets with the face's normal and offset; the dual predicate (§5.6.2) run on
     // the hull's points decides, and the face joins its closest candidate facet (equal
     // offsets to the last bit: the nearer normal, then the lower facet index).
-    std::vector<Vec3> hull_normals(hull_file.size());
-    for (size_t i = 0; i < hull_file.size(); ++i) hull_normals[i] = hull_file[i].normal;
+    // (A convex surface's facets hold their faces already: every face plane is a hull plane.)
+    std::vector<Vec3> hull_normals(convex_surface ? 0 : hull_file.size());
+    for (size_t i = 0; i < hull_normals.size(); ++i) hull_normals[i] = hull_file[i].normal;
     const NormalGrid grid(hull_normals, tol.coplanar_angle);
-    const HullSupport support(fm.positions, hull_file);
-    for (int f = 0; f < nf; ++f) {
+    const HullSupport support(fm.positions, convex_surface ? std::vector<HullFacet>{} : hull_file);
+    for (int f = 0; f < (convex_surface ? 0 : nf); ++f) {
       const Vec3 n = plane[f].normal;
       // Offsets compared where the face is: far from the file's origin a tiny angle moves a
       // plane's offset a lot.

@@ -83,6 +83,8 @@ struct DualModel {
   int rest_face = -1;        // the model face in the table plane, −1 if that facet is constructed
   Vec3 table_dual;           // dual point of the table plane, on the −v axis (§5.5.2)
   bool convex = true;        // every edge convex
+  bool hull_from_faces = false;  // the body is convex, so the hull's facets are its own planes
+                                 // (no qhull run)
   int degenerate_triangles = 0;
   int dropped_boundary_points = 0;  // boundary points on only two planes (not model vertices)
   double volume = 0;

@@ -108,6 +108,46 @@ double polygonArea(const std::vector<Vec3>& poly, const Vec3& n) {
   return 0.5 * std::abs(s.dot(n));
 }
 
+// A facet from its point indices (in `ids`, any order, repeats allowed) and an outward normal
+// estimate: the plane refitted to all its points (least squares) so merged pieces share one
+// plane, the boundary polygon, area and dual point. Scratch space is kept between facets.
+struct FacetBuilder {
+  std::vector<int> ids, chain;
+  std::vector<std::pair<Vec2, int>> scratch;
+
+  void finish(const std::vector<Vec3>& points, const Vec3& outward, HullFacet& h) {
+    std::sort(ids.begin(), ids.end());
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+    Vec3 c = Vec3::Zero();
+    for (int k : ids) c += points[size_t(k)];
+    c /= double(ids.size());
+    h.normal = outward;
+    if (ids.size() > 3) {
+      Mat3 cov = Mat3::Zero();
+      for (int k : ids) cov += (points[size_t(k)] - c) * (points[size_t(k)] - c).transpose();
+      Eigen::SelfAdjointEigenSolver<Mat3> es(cov);
+      Vec3 n = es.eigenvectors().col(0);
+      h.normal = n.dot(outward) < 0 ? -n : n;
+    }
+    h.normal.normalize();
+    h.offset = h.normal.dot(c);
+    h.points = ids;
+    facetPolygon(points, ids, h.normal, scratch, chain);
+    h.polygon_ids = chain;
+    h.polygon.clear();
+    h.polygon.reserve(chain.size());
+    for (int k : chain) h.polygon.push_back(points[size_t(k)]);
+    h.area = polygonArea(h.polygon, h.normal);
+    h.dual = std::abs(h.offset) > 0 ? Vec3(h.normal / h.offset) : Vec3::Zero();
+  }
+};
+
+// Deterministic order: by point lists (smallest index first), whatever the source's order was.
+void sortFacets(std::vector<HullFacet>& facets) {
+  std::sort(facets.begin(), facets.end(),
+            [](const HullFacet& a, const HullFacet& b) { return a.points < b.points; });
+}
+
 }  // namespace
 
 NormalGrid::NormalGrid(const std::vector<Vec3>& normals, double angle) {
@@ -363,14 +403,12 @@ std::vector<HullFacet> convexHull(const std::vector<Vec3>& points, const HullOpt
       members[size_t(group[f])].push_back(f);
     }
   }
-  std::vector<int> ids, chain;
-  std::vector<std::pair<Vec2, int>> scratch;
   std::vector<HullFacet> out;
   out.reserve(members.size());
+  FacetBuilder build;
   for (size_t g = 0; g < members.size(); ++g) {
     HullFacet h;
-    const Vec3 ni = raw.normal[seed[g]];
-    h.normal = ni;
+    std::vector<int>& ids = build.ids;
     ids.clear();
     for (size_t f : members[g]) {
       ids.insert(ids.end(), raw.ids.begin() + raw.first[f], raw.ids.begin() + raw.first[f + 1]);
@@ -380,32 +418,26 @@ std::vector<HullFacet> convexHull(const std::vector<Vec3>& points, const HullOpt
         h.triangles.push_back({t[0], t[1], t[2]});
       }
     }
-    std::sort(ids.begin(), ids.end());
-    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-    // Refit the plane to all its points (least squares) so merged facets share one plane.
-    Vec3 c = Vec3::Zero();
-    for (int k : ids) c += points[size_t(k)];
-    c /= double(ids.size());
-    if (ids.size() > 3) {
-      Mat3 cov = Mat3::Zero();
-      for (int k : ids) cov += (points[size_t(k)] - c) * (points[size_t(k)] - c).transpose();
-      Eigen::SelfAdjointEigenSolver<Mat3> es(cov);
-      Vec3 n = es.eigenvectors().col(0);
-      h.normal = n.dot(ni) < 0 ? -n : n;
-    }
-    h.normal.normalize();
-    h.offset = h.normal.dot(c);
-    h.points = ids;
-    facetPolygon(points, ids, h.normal, scratch, chain);
-    h.polygon_ids = chain;
-    h.polygon.reserve(chain.size());
-    for (int k : chain) h.polygon.push_back(points[size_t(k)]);
-    h.area = polygonArea(h.polygon, h.normal);
-    h.dual = std::abs(h.offset) > 0 ? Vec3(h.normal / h.offset) : Vec3::Zero();
+    build.finish(points, raw.normal[seed[g]], h);
     out.push_back(std::move(h));
   }
-  // Deterministic order: by point lists (smallest index first), whatever qhull's order was.
-  std::sort(out.begin(), out.end(), [](const HullFacet& a, const HullFacet& b) { return a.points < b.points; });
+  sortFacets(out);
+  return out;
+}
+
+std::vector<HullFacet> hullOfConvexSurface(const std::vector<Vec3>& points,
+                                           std::vector<SurfacePlane> planes) {
+  std::vector<HullFacet> out(planes.size());
+  FacetBuilder build;
+  for (size_t i = 0; i < planes.size(); ++i) {
+    SurfacePlane& p = planes[i];
+    HullFacet& h = out[i];
+    build.ids = std::move(p.points);
+    h.triangles = std::move(p.triangles);
+    h.faces = std::move(p.faces);
+    build.finish(points, p.outward, h);
+  }
+  sortFacets(out);
   return out;
 }
 

@@ -38,6 +38,24 @@ struct HullOptions {
 // lexicographically (so by smallest point index first).
 std::vector<HullFacet> convexHull(const std::vector<Vec3>& points, const HullOptions& options = {});
 
+// One plane of a convex closed surface: indices of its points (into the points given; any
+// order, repeats allowed), its triangles, an outward normal to orient the fitted plane, and the
+// model faces it holds (copied to HullFacet::faces).
+struct SurfacePlane {
+  std::vector<int> points;
+  std::vector<std::array<int, 3>> triangles;
+  Vec3 outward = Vec3::Zero();
+  std::vector<int> faces;
+};
+
+// The hull of a closed, connected surface without reflex edges is the surface itself (a
+// locally convex closed surface bounds a convex body: Tietze's theorem), so its planes are the
+// hull's facets. Builds them as convexHull does (least-squares plane through the points,
+// boundary polygon, area, dual point, the same order) without running qhull. The caller vouches
+// for convexity; frame and units: those of the points.
+std::vector<HullFacet> hullOfConvexSurface(const std::vector<Vec3>& points,
+                                           std::vector<SurfacePlane> planes);
+
 // Unit normals bucketed on a grid of cells two angles wide, with exact cell keys: the normals
 // within `angle` of a query lie in at most two cells per axis, and near() visits those cells.
 // Cell c holds the indices members[start[c] .. end[c]) in increasing order; callers may

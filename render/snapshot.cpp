@@ -1,5 +1,6 @@
 #include "render/snapshot.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
@@ -83,7 +84,10 @@ Snapshot renderSnapshot(Renderer& renderer, const SnapshotScenes& scenes, const 
   fo.width = o.width;
   fo.height = o.height;
   fo.samples = o.samples;
-  fo.id_pass = true;
+  auto anchored = [](const std::optional<Scene>& s) {
+    return s && std::any_of(s->labels.begin(), s->labels.end(), [](const Label& l) { return l.anchor != 0; });
+  };
+  fo.id_pass = o.ids || anchored(real) || anchored(dual);
   Snapshot snap;
   snap.frame = renderer.render(views, fo, before_resolve);
   size_t i = 0;

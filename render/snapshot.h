@@ -23,6 +23,9 @@ struct SnapshotOptions {
   RealSceneOptions real;
   DualSceneOptions dual;
   FrameOptions frame;  // background, text scale (size and samples above win)
+  // The ID image in Snapshot::frame (picking, tests). False: the ID pass runs only where a
+  // label's visibility needs it, which spares a second draw of every triangle.
+  bool ids = true;
 };
 
 constexpr int kMinSnapshotSide = 16;

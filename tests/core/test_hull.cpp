@@ -13,9 +13,12 @@
 #include <random>
 #include <set>
 
+#include "core/dual_model.h"
 #include "core/hull.h"
+#include "mesh_factory.h"
 
 using namespace dg;
+using namespace dg::test;
 
 namespace {
 
@@ -127,4 +130,100 @@ TEST(Hull, SupportWalkFindsTheMaximum) {
     for (const Vec3& p : pts) best = std::max(best, d.dot(p));
     EXPECT_NEAR(d.dot(pts[size_t(support.support(d))]), best, 1e-12);
   }
+}
+
+namespace {
+
+// A latitude-longitude ellipsoid: each band's quads are planar (two triangles, one face), the
+// poles fanned, so faces are triangles and quads with well-separated planes.
+TriangleMesh ellipsoid(int rings, int segs, const Vec3& axes) {
+  TriangleMesh m;
+  m.positions.push_back(Vec3(0, axes.y(), 0));
+  for (int r = 1; r < rings; ++r)
+    for (int s = 0; s < segs; ++s) {
+      const double th = std::numbers::pi * r / rings, ph = 2 * std::numbers::pi * s / segs;
+      m.positions.push_back(Vec3(axes.x() * std::sin(th) * std::cos(ph), axes.y() * std::cos(th),
+                                 axes.z() * std::sin(th) * std::sin(ph)));
+    }
+  m.positions.push_back(Vec3(0, -axes.y(), 0));
+  const int south = int(m.positions.size()) - 1;
+  auto at = [&](int r, int s) { return 1 + (r - 1) * segs + (s % segs); };
+  for (int s = 0; s < segs; ++s) m.triangles.push_back({0, at(1, s + 1), at(1, s)});
+  for (int r = 1; r + 1 < rings; ++r)
+    for (int s = 0; s < segs; ++s) {
+      m.triangles.push_back({at(r, s), at(r, s + 1), at(r + 1, s + 1)});
+      m.triangles.push_back({at(r, s), at(r + 1, s + 1), at(r + 1, s)});
+    }
+  for (int s = 0; s < segs; ++s) m.triangles.push_back({south, at(rings - 1, s), at(rings - 1, s + 1)});
+  return m;
+}
+
+// The hull a convex model takes from its own faces against qhull on the same points (the model
+// frame): facet for facet the same plane, points, boundary and area, and every face in exactly
+// the facet of its own plane.
+void expectHullFromFacesMatchesQhull(const TriangleMesh& mesh, const std::string& what) {
+  SCOPED_TRACE(what);
+  const DualModel m = buildDualModel(asLoaded(mesh, what));
+  ASSERT_TRUE(m.convex);
+  ASSERT_TRUE(m.hull_from_faces);
+  const std::vector<HullFacet> q = convexHull(m.mesh.positions);
+  ASSERT_EQ(m.hull.size(), q.size());
+  std::vector<int> facet_of(m.faces.size(), -1);
+  for (size_t i = 0; i < q.size(); ++i) {
+    const HullFacet &a = m.hull[i], &b = q[i];
+    EXPECT_EQ(a.points, b.points);
+    EXPECT_LT((a.normal - b.normal).norm(), 1e-9);
+    EXPECT_NEAR(a.offset, b.offset, 1e-9 * m.diagonal);
+    EXPECT_NEAR(a.area, b.area, 1e-9 * (1 + b.area));
+    // The same boundary, from wherever each starts.
+    ASSERT_EQ(a.polygon_ids.size(), b.polygon_ids.size());
+    auto from = std::find(a.polygon_ids.begin(), a.polygon_ids.end(), b.polygon_ids[0]);
+    ASSERT_NE(from, a.polygon_ids.end());
+    std::vector<int> turned(from, a.polygon_ids.end());
+    turned.insert(turned.end(), a.polygon_ids.begin(), from);
+    EXPECT_EQ(turned, b.polygon_ids);
+    ASSERT_FALSE(a.faces.empty());
+    EXPECT_GE(a.face, 0);
+    for (int f : a.faces) {
+      EXPECT_EQ(facet_of[size_t(f)], -1) << "face " << f << " in two facets";
+      facet_of[size_t(f)] = int(i);
+      EXPECT_LT((m.faces[size_t(f)].normal - a.normal).norm(), 1e-9);
+      EXPECT_TRUE(m.faces[size_t(f)].on_hull);
+    }
+  }
+  for (size_t f = 0; f < m.faces.size(); ++f) EXPECT_GE(facet_of[f], 0) << "face " << f << " in no facet";
+  // Facets merged within the coplanar tolerance hold their points within it, not exactly.
+  checkHull(m.mesh.positions, m.hull, 2 * m.tolerances.coplanar_offset * m.diagonal);
+}
+
+}  // namespace
+
+TEST(Hull, ConvexBodiesTakeTheirHullFromTheirFaces) {
+  std::mt19937 rng(11);
+  expectHullFromFacesMatchesQhull(box(Vec3(-1, -2, -3), Vec3(4, 5, 6)), "box");
+  expectHullFromFacesMatchesQhull(ellipsoid(12, 20, Vec3(60, 45, 30)), "ellipsoid");
+  for (int k = 0; k < 6; ++k) {
+    const TriangleMesh c = randomConvex(rng, 40 + 30 * k, Vec3(1 + k, 2, 0.5 + 0.3 * k));
+    expectHullFromFacesMatchesQhull(transformed(c, randomRotation(rng), Vec3(3, -7, 11), 0.5 + k),
+                                    "random convex " + std::to_string(k));
+  }
+}
+
+// A reflex edge anywhere sends the hull to qhull: an L-shaped prism, and an ellipsoid with one
+// vertex pushed in (a dent far smaller than the object, larger than the tolerances).
+TEST(Hull, ABodyWithAReflexEdgeRunsQhull) {
+  const TriangleMesh l = prismXZ({{0, 0}, {4, 0}, {4, 1}, {1, 1}, {1, 3}, {0, 3}}, 0, 2);
+  const DualModel lm = buildDualModel(asLoaded(l, "L"));
+  EXPECT_FALSE(lm.convex);
+  EXPECT_FALSE(lm.hull_from_faces);
+  TriangleMesh dented = ellipsoid(12, 20, Vec3(60, 45, 30));
+  const size_t k = 1 + 5 * 20 + 7;  // ring 6 of 12, segment 7
+  dented.positions[k] *= 0.9;
+  const DualModel dm = buildDualModel(asLoaded(dented, "dented"));
+  EXPECT_FALSE(dm.convex);
+  EXPECT_FALSE(dm.hull_from_faces);
+  checkHull(dm.mesh.positions, dm.hull, 2 * dm.tolerances.coplanar_offset * dm.diagonal);
+  // The dent's vertex lies inside the hull, on none of its facets.
+  const Vec3 dent = dm.frame.toModel(dented.positions[k]);
+  for (const HullFacet& h : dm.hull) EXPECT_LT(h.normal.dot(dent) - h.offset, -1e-6 * dm.diagonal);
 }

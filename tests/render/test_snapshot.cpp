@@ -209,6 +209,27 @@ TEST(Snapshot, SameOptionsGiveIdenticalPngBytes) {
   EXPECT_EQ(a, b);
 }
 
+// Without SnapshotOptions::ids the ID pass runs only for labels that need it: the colour image
+// is the same either way, and the ID image is left out only where no label is anchored.
+TEST(Snapshot, IdPassOnlyWhereLabelsNeedIt) {
+  DG_REQUIRE_GL();
+  DualModel m = dg::testing::lPrism();
+  SnapshotOptions o = small();
+  const Snapshot with = renderSnapshot(*gl().renderer, m, {}, o);
+  EXPECT_FALSE(with.frame.ids.ids.empty());
+  o.ids = false;
+  const Snapshot labelled = renderSnapshot(*gl().renderer, m, {}, o);
+  EXPECT_FALSE(labelled.frame.ids.ids.empty()) << "face labels are anchored: their visibility needs the IDs";
+  EXPECT_EQ(labelled.frame.color.rgba, with.frame.color.rgba);
+  o.real.max_labels = o.dual.max_labels = 0;  // no face labels, so nothing anchored
+  const Snapshot bare = renderSnapshot(*gl().renderer, m, {}, o);
+  EXPECT_TRUE(bare.frame.ids.ids.empty());
+  o.ids = true;
+  const Snapshot bare_ids = renderSnapshot(*gl().renderer, m, {}, o);
+  EXPECT_FALSE(bare_ids.frame.ids.ids.empty());
+  EXPECT_EQ(bare.frame.color.rgba, bare_ids.frame.color.rgba);
+}
+
 TEST(Snapshot, RejectsBadSizesBeforeRendering) {
   DualModel m = dg::testing::lPrism();
   for (auto [w, h] : {std::pair{0, 100}, {100, 0}, {100000, 100000}, {-5, 10}, {8, 8}}) {
