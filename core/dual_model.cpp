@@ -8,6 +8,7 @@
 #include <numeric>
 
 #include "core/error.h"
+#include "core/parallel.h"
 
 namespace dg {
 
@@ -257,10 +258,10 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
   // Plane of each face fitted to all of its vertices (file frame).
   std::vector<PlaneFit> plane(nf);
   std::vector<double> area(nf, 0);
-  {
+  parallelChunks(size_t(nf), 20000, [&](size_t begin, size_t end) {
     std::vector<int> mark(nv, -1);
     std::vector<Vec3> pts;
-    for (int f = 0; f < nf; ++f) {
+    for (int f = int(begin); f < int(end); ++f) {
       pts.clear();
       Vec3 hint = Vec3::Zero();
       for (int t : face_tris[f]) {
@@ -274,7 +275,7 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
       }
       plane[f] = fitPlane(pts, hint.norm() > 0 ? hint : tri_n[face_tris[f][0]]);
     }
-  }
+  });
 
   // Faces with equal planes (B and C of Fig. 1) are one plane for counting vertex planes.
   std::vector<int> plane_class(nf);
@@ -395,23 +396,34 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
   }
   std::vector<HullFacet> hull_file;
   if (convex_surface) {
-    std::vector<SurfacePlane> planes;
-    std::vector<int> of_class(nf, -1);
-    for (int f = 0; f < nf; ++f) {
-      int& k = of_class[size_t(plane_class[f])];
-      if (k < 0) {
-        k = int(planes.size());
-        planes.emplace_back();
-        planes.back().outward = plane[f].normal;
-      }
-      SurfacePlane& p = planes[size_t(k)];
-      p.faces.push_back(f);
-      for (int t : face_tris[f]) {
-        p.triangles.push_back(fm.triangles[t]);
-        p.points.insert(p.points.end(), fm.triangles[t].begin(), fm.triangles[t].end());
-      }
+    // Faces grouped by plane class (counting sort, so each group keeps increasing face ids).
+    ConvexSurface surface;
+    std::vector<int> class_first(size_t(nf) + 1, 0);
+    std::vector<int> by_class(static_cast<size_t>(nf));
+    for (int f = 0; f < nf; ++f) ++class_first[size_t(plane_class[f]) + 1];
+    for (int c = 0; c < nf; ++c) class_first[size_t(c) + 1] += class_first[size_t(c)];
+    {
+      std::vector<int> fill(class_first.begin(), class_first.end() - 1);
+      for (int f = 0; f < nf; ++f) by_class[size_t(fill[size_t(plane_class[f])]++)] = f;
     }
-    hull_file = hullOfConvexSurface(fm.positions, std::move(planes));
+    surface.triangles.reserve(size_t(nt));
+    surface.faces.reserve(size_t(nf));
+    for (int c = 0; c < nf && class_first[size_t(c)] < nf; ++c) {
+      const int b = class_first[size_t(c)], e = class_first[size_t(c) + 1];
+      if (b == e) continue;
+      for (int i = b; i < e; ++i) {
+        const int f = by_class[size_t(i)];
+        surface.faces.push_back(f);
+        for (int t : face_tris[f]) surface.triangles.push_back(fm.triangles[t]);
+      }
+      const int f0 = by_class[size_t(b)];
+      surface.first.push_back(int(surface.triangles.size()));
+      surface.face_first.push_back(int(surface.faces.size()));
+      surface.outward.push_back(plane[f0].normal);
+      surface.fitted.push_back(e - b == 1);  // step 1 fitted it to this face's points
+      surface.offset.push_back(plane[f0].offset);
+    }
+    hull_file = hullOfConvexSurface(fm.positions, surface);
     model.hull_from_faces = true;
   } else {
     hull_file = hull_job.valid() ? hull_job.get() : convexHull(fm.positions, hopt);
@@ -559,7 +571,8 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
   model.triangle_face = tri_face;
 
   model.faces.resize(nf);
-  for (int f = 0; f < nf; ++f) {
+  parallelChunks(size_t(nf), 20000, [&](size_t begin, size_t end) {
+  for (int f = int(begin); f < int(end); ++f) {
     Face& F = model.faces[f];
     F.name = faceName(f);
     F.normal = R * plane[f].normal;
@@ -604,6 +617,7 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
       F.neighbors.push_back(std::move(l.nbrs));
     }
   }
+  });
 
   model.vertices.resize(nmv);
   for (int v = 0; v < nv; ++v)

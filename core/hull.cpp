@@ -14,6 +14,7 @@ extern "C" {
 }
 
 #include "core/error.h"
+#include "core/parallel.h"
 
 namespace dg {
 
@@ -71,7 +72,8 @@ int runQhull(std::vector<coordT>& coords, const Vec3& centre, const char* option
 // chain in the plane's coordinates, so points inside the facet (qhull without merging reports
 // coplanar points as vertices) and collinear points drop out.
 void facetPolygon(const std::vector<Vec3>& points, const std::vector<int>& ids, const Vec3& n,
-                  std::vector<std::pair<Vec2, int>>& scratch, std::vector<int>& out) {
+                  std::vector<std::pair<Vec2, int>>& scratch, std::vector<size_t>& chain,
+                  std::vector<int>& out) {
   const Vec3 a = (std::abs(n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).cross(n).normalized();
   const Vec3 b = n.cross(a);
   const Vec3 o = points[size_t(ids[0])];
@@ -87,7 +89,7 @@ void facetPolygon(const std::vector<Vec3>& points, const std::vector<int>& ids, 
     return (p - o).x() * (q - o).y() - (p - o).y() * (q - o).x();
   };
   const size_t m = scratch.size();
-  std::vector<size_t> chain(2 * m + 1);
+  chain.assign(2 * m + 1, 0);
   size_t k = 0;
   for (size_t i = 0; i < m; ++i) {  // lower chain
     while (k >= 2 && cross(scratch[chain[k - 2]].first, scratch[chain[k - 1]].first, scratch[i].first) <= 0) --k;
@@ -114,25 +116,33 @@ double polygonArea(const std::vector<Vec3>& poly, const Vec3& n) {
 struct FacetBuilder {
   std::vector<int> ids, chain;
   std::vector<std::pair<Vec2, int>> scratch;
+  std::vector<size_t> hull_chain;
 
-  void finish(const std::vector<Vec3>& points, const Vec3& outward, HullFacet& h) {
+  // `fitted`: outward and offset are that plane already (no refit).
+  void finish(const std::vector<Vec3>& points, const Vec3& outward, HullFacet& h,
+              const double* fitted_offset = nullptr) {
     std::sort(ids.begin(), ids.end());
     ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
-    Vec3 c = Vec3::Zero();
-    for (int k : ids) c += points[size_t(k)];
-    c /= double(ids.size());
-    h.normal = outward;
-    if (ids.size() > 3) {
-      Mat3 cov = Mat3::Zero();
-      for (int k : ids) cov += (points[size_t(k)] - c) * (points[size_t(k)] - c).transpose();
-      Eigen::SelfAdjointEigenSolver<Mat3> es(cov);
-      Vec3 n = es.eigenvectors().col(0);
-      h.normal = n.dot(outward) < 0 ? -n : n;
+    if (fitted_offset) {
+      h.normal = outward;
+      h.offset = *fitted_offset;
+    } else {
+      Vec3 c = Vec3::Zero();
+      for (int k : ids) c += points[size_t(k)];
+      c /= double(ids.size());
+      h.normal = outward;
+      if (ids.size() > 3) {
+        Mat3 cov = Mat3::Zero();
+        for (int k : ids) cov += (points[size_t(k)] - c) * (points[size_t(k)] - c).transpose();
+        Eigen::SelfAdjointEigenSolver<Mat3> es(cov);
+        Vec3 n = es.eigenvectors().col(0);
+        h.normal = n.dot(outward) < 0 ? -n : n;
+      }
+      h.normal.normalize();
+      h.offset = h.normal.dot(c);
     }
-    h.normal.normalize();
-    h.offset = h.normal.dot(c);
     h.points = ids;
-    facetPolygon(points, ids, h.normal, scratch, chain);
+    facetPolygon(points, ids, h.normal, scratch, hull_chain, chain);
     h.polygon_ids = chain;
     h.polygon.clear();
     h.polygon.reserve(chain.size());
@@ -143,9 +153,30 @@ struct FacetBuilder {
 };
 
 // Deterministic order: by point lists (smallest index first), whatever the source's order was.
+// Sorted through an index on the first point, so most comparisons touch no list.
 void sortFacets(std::vector<HullFacet>& facets) {
-  std::sort(facets.begin(), facets.end(),
-            [](const HullFacet& a, const HullFacet& b) { return a.points < b.points; });
+  std::vector<std::pair<int, int>> key(facets.size());
+  for (size_t i = 0; i < facets.size(); ++i)
+    key[i] = {facets[i].points.empty() ? -1 : facets[i].points[0], int(i)};
+  std::sort(key.begin(), key.end(), [&](const auto& a, const auto& b) {
+    if (a.first != b.first) return a.first < b.first;
+    return facets[size_t(a.second)].points < facets[size_t(b.second)].points;
+  });
+  // Permuted in place, cycle by cycle: facet i takes the one at key[i] (no second array).
+  std::vector<char> done(facets.size(), 0);
+  for (size_t i = 0; i < facets.size(); ++i) {
+    if (done[i]) continue;
+    size_t j = i;
+    HullFacet held = std::move(facets[i]);
+    while (true) {
+      done[j] = 1;
+      const size_t from = size_t(key[j].second);
+      if (from == i) break;
+      facets[j] = std::move(facets[from]);
+      j = from;
+    }
+    facets[j] = std::move(held);
+  }
 }
 
 }  // namespace
@@ -425,18 +456,20 @@ std::vector<HullFacet> convexHull(const std::vector<Vec3>& points, const HullOpt
   return out;
 }
 
-std::vector<HullFacet> hullOfConvexSurface(const std::vector<Vec3>& points,
-                                           std::vector<SurfacePlane> planes) {
-  std::vector<HullFacet> out(planes.size());
-  FacetBuilder build;
-  for (size_t i = 0; i < planes.size(); ++i) {
-    SurfacePlane& p = planes[i];
-    HullFacet& h = out[i];
-    build.ids = std::move(p.points);
-    h.triangles = std::move(p.triangles);
-    h.faces = std::move(p.faces);
-    build.finish(points, p.outward, h);
-  }
+std::vector<HullFacet> hullOfConvexSurface(const std::vector<Vec3>& points, const ConvexSurface& surface) {
+  std::vector<HullFacet> out(surface.planes());
+  parallelChunks(out.size(), 20000, [&](size_t begin, size_t end) {
+    FacetBuilder build;
+    for (size_t k = begin; k < end; ++k) {
+      HullFacet& h = out[k];
+      const auto t0 = surface.triangles.begin() + surface.first[k], t1 = surface.triangles.begin() + surface.first[k + 1];
+      h.triangles.assign(t0, t1);
+      h.faces.assign(surface.faces.begin() + surface.face_first[k], surface.faces.begin() + surface.face_first[k + 1]);
+      build.ids.clear();
+      for (auto t = t0; t != t1; ++t) build.ids.insert(build.ids.end(), t->begin(), t->end());
+      build.finish(points, surface.outward[k], h, surface.fitted[k] ? &surface.offset[k] : nullptr);
+    }
+  });
   sortFacets(out);
   return out;
 }

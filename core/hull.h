@@ -38,23 +38,28 @@ struct HullOptions {
 // lexicographically (so by smallest point index first).
 std::vector<HullFacet> convexHull(const std::vector<Vec3>& points, const HullOptions& options = {});
 
-// One plane of a convex closed surface: indices of its points (into the points given; any
-// order, repeats allowed), its triangles, an outward normal to orient the fitted plane, and the
-// model faces it holds (copied to HullFacet::faces).
-struct SurfacePlane {
-  std::vector<int> points;
+// A convex closed surface by planes, flat: plane k holds the triangles
+// triangles[first[k] .. first[k + 1]) (point indices) and the model faces
+// faces[face_first[k] .. face_first[k + 1]); `outward` is an outward normal per plane. Where
+// fitted[k] is set, outward[k] (unit) and offset[k] are already the least-squares plane through
+// exactly the plane's points (a plane of one face), n·x = offset.
+struct ConvexSurface {
+  std::vector<int> first{0};
   std::vector<std::array<int, 3>> triangles;
-  Vec3 outward = Vec3::Zero();
+  std::vector<int> face_first{0};
   std::vector<int> faces;
+  std::vector<Vec3> outward;
+  std::vector<char> fitted;
+  std::vector<double> offset;
+  size_t planes() const { return outward.size(); }
 };
 
 // The hull of a closed, connected surface without reflex edges is the surface itself (a
 // locally convex closed surface bounds a convex body: Tietze's theorem), so its planes are the
 // hull's facets. Builds them as convexHull does (least-squares plane through the points,
-// boundary polygon, area, dual point, the same order) without running qhull. The caller vouches
-// for convexity; frame and units: those of the points.
-std::vector<HullFacet> hullOfConvexSurface(const std::vector<Vec3>& points,
-                                           std::vector<SurfacePlane> planes);
+// boundary polygon, area, dual point, the same order) without running qhull; HullFacet::faces
+// come from the surface. The caller vouches for convexity; frame and units: the points'.
+std::vector<HullFacet> hullOfConvexSurface(const std::vector<Vec3>& points, const ConvexSurface& surface);
 
 // Unit normals bucketed on a grid of cells two angles wide, with exact cell keys: the normals
 // within `angle` of a query lie in at most two cells per axis, and near() visits those cells.
