@@ -2,10 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
 
 #include "core/error.h"
 
 namespace dg::render {
+
+namespace {
+// Below this many faces a scene takes milliseconds and a thread costs more than it saves.
+constexpr size_t kParallelSceneFaces = 5000;
+}  // namespace
 
 void validateSnapshotOptions(const SnapshotOptions& o) {
   auto side = [](int v) { return v >= kMinSnapshotSide && v <= kMaxSnapshotSide; };
@@ -37,6 +43,18 @@ SnapshotScenes buildSnapshotScenes(const DualModel& model, const Overlay& overla
                                    const SnapshotOptions& o) {
   validateSnapshotOptions(o);
   SnapshotScenes s;
+  if (o.view == ViewMode::Both && model.faces.size() >= kParallelSceneFaces) {
+    // The two scenes share nothing but the (const) model: the dual one builds beside the real.
+    std::future<Scene> dual = std::async(std::launch::async, [&] { return buildDualScene(model, overlay, o.dual); });
+    try {
+      s.real = buildRealScene(model, overlay, o.real);
+    } catch (...) {
+      dual.wait();
+      throw;
+    }
+    s.dual = dual.get();
+    return s;
+  }
   if (o.view != ViewMode::Dual) s.real = buildRealScene(model, overlay, o.real);
   if (o.view != ViewMode::Real) s.dual = buildDualScene(model, overlay, o.dual);
   return s;
