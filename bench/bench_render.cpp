@@ -4,12 +4,14 @@
 //  * BM_Process/T: whole-process wall time of `dualgrasp snapshot` at 1600×800 for the same
 //    meshes written as OBJ, T = 0 being the floor: the same binary rendering an empty scene to
 //    the same PNG size (target: ≤ 1.5× the floor at 100 000 triangles).
+//  * BM_ProcessStl/T: the same spheres written as binary STL.
 //  * BM_ProcessCorpus: the same for corpus meshes (skipped when the corpus is absent).
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -58,13 +60,36 @@ const DualModel& sphereModel(int triangles) {
   return *m;
 }
 
-std::string sphereFile(int triangles) {
-  fs::path p = fs::temp_directory_path() / ("dg_bench_sphere_" + std::to_string(triangles) + ".obj");
+// The sphere as OBJ text (6 significant digits) or binary STL (float32, as CAD tools export).
+std::string sphereFile(int triangles, bool stl = false) {
+  fs::path p = fs::temp_directory_path() /
+               ("dg_bench_sphere_" + std::to_string(triangles) + (stl ? ".stl" : ".obj"));
   if (!fs::exists(p)) {
-    TriangleMesh m = sphere(triangles);
-    std::ofstream out(p);
-    for (const Vec3& v : m.positions) out << "v " << v.x() << ' ' << v.y() << ' ' << v.z() << '\n';
-    for (const auto& t : m.triangles) out << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
+    const TriangleMesh m = sphere(triangles);
+    const fs::path part = p.string() + ".part";
+    {
+      std::ofstream out(part, std::ios::binary);
+      if (stl) {
+        char header[80] = "dualgrasp bench sphere";
+        out.write(header, 80);
+        const std::uint32_t n = std::uint32_t(m.triangles.size());
+        out.write(reinterpret_cast<const char*>(&n), 4);
+        for (const auto& t : m.triangles) {
+          float rec[12] = {};
+          const Vec3 nrm = (m.positions[t[1]] - m.positions[t[0]]).cross(m.positions[t[2]] - m.positions[t[0]]).normalized();
+          for (int k = 0; k < 3; ++k) rec[k] = float(nrm[k]);
+          for (int c = 0; c < 3; ++c)
+            for (int k = 0; k < 3; ++k) rec[3 + 3 * c + k] = float(m.positions[t[c]][k]);
+          out.write(reinterpret_cast<const char*>(rec), sizeof rec);
+          const std::uint16_t attr = 0;
+          out.write(reinterpret_cast<const char*>(&attr), 2);
+        }
+      } else {
+        for (const Vec3& v : m.positions) out << "v " << v.x() << ' ' << v.y() << ' ' << v.z() << '\n';
+        for (const auto& t : m.triangles) out << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
+      }
+    }
+    fs::rename(part, p);
   }
   return p.string();
 }
@@ -124,6 +149,20 @@ void BM_Process(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Process)->Arg(0)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(3);
+
+// The same spheres as binary STL: the import then costs a third (no text to parse).
+void BM_ProcessStl(benchmark::State& state) {
+  const std::string args = "'" + sphereFile(int(state.range(0)), true) + "'";
+  for (auto _ : state) {
+    double s = runProcess(args);
+    if (s < 0) {
+      state.SkipWithError("dualgrasp snapshot failed");
+      break;
+    }
+    state.SetIterationTime(s);
+  }
+}
+BENCHMARK(BM_ProcessStl)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(3);
 
 void BM_ProcessCorpus(benchmark::State& state, const char* rel) {
   const std::string path = std::string(DUALGRASP_CORPUS_DIR) + "/" + rel;
