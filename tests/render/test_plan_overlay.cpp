@@ -80,9 +80,12 @@ TEST(PlanOverlay, VerdictMatchesThePoseChecker) {
       EXPECT_EQ(po.verdict->reason, v.reason);
       EXPECT_EQ(po.overlay.caption.find(v.valid ? "valid" : reasonName(v.reason)) != std::string::npos, true)
           << po.overlay.caption;
-      if (!v.valid && v.offense.vertex >= 0)
+      if (!v.valid && v.offense.vertex >= 0) {
         EXPECT_EQ(po.overlay.fail_vertices, std::vector<int>{v.offense.vertex});
-      if (!v.valid && v.offense.part != GripperPart::none) EXPECT_EQ(po.overlay.fail_gripper.size(), 1u);
+      }
+      if (!v.valid && v.offense.part != GripperPart::none) {
+        EXPECT_EQ(po.overlay.fail_gripper.size(), 1u);
+      }
       ++checked;
     }
   }
@@ -110,7 +113,9 @@ TEST(PlanOverlay, PairIdsAppearInTheIdPass) {
       const uint32_t id = ids.at(x, y);
       overlap_px += id == makeId(IdKind::Overlap, uint32_t(pr.fi)) || id == makeId(IdKind::Overlap, uint32_t(pr.fj));
       // No overlap id of any other face.
-      if (idKind(id) == IdKind::Overlap) ASSERT_TRUE(idIndex(id) == uint32_t(pr.fi) || idIndex(id) == uint32_t(pr.fj));
+      if (idKind(id) == IdKind::Overlap) {
+        ASSERT_TRUE(idIndex(id) == uint32_t(pr.fi) || idIndex(id) == uint32_t(pr.fj));
+      }
     }
   EXPECT_GT(overlap_px, 20);
   ASSERT_TRUE(snap.dual);
