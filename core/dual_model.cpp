@@ -473,7 +473,8 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
     std::vector<Vec3> hull_normals(convex_surface ? 0 : hull_file.size());
     for (size_t i = 0; i < hull_normals.size(); ++i) hull_normals[i] = hull_file[i].normal;
     const NormalGrid grid(hull_normals, tol.coplanar_angle);
-    const HullSupport support(fm.positions, convex_surface ? std::vector<HullFacet>{} : hull_file);
+    const std::vector<HullFacet> none;  // (both lvalues: the conditional copies nothing)
+    const HullSupport support(fm.positions, convex_surface ? none : hull_file);
     for (int f = 0; f < (convex_surface ? 0 : nf); ++f) {
       const Vec3 n = plane[f].normal;
       // Offsets compared where the face is: far from the file's origin a tiny angle moves a
