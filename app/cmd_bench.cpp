@@ -117,34 +117,6 @@ TriangleMesh curvedPart(int rings) {
   return m;
 }
 
-// Binary STL (float32, little-endian as on every machine this builds for), normals included.
-void writeBinaryStl(const TriangleMesh& m, const std::string& path) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw Error(path, "cannot open for writing");
-  char header[80] = {};
-  std::snprintf(header, sizeof header, "dualgrasp bench generated mesh");
-  out.write(header, 80);
-  const std::uint32_t count = std::uint32_t(m.triangles.size());
-  out.write(reinterpret_cast<const char*>(&count), 4);
-  std::vector<char> buf;
-  buf.reserve(std::size_t(50) * m.triangles.size());
-  auto put = [&](const Vec3& v) {
-    const float f[3] = {float(v.x()), float(v.y()), float(v.z())};
-    buf.insert(buf.end(), reinterpret_cast<const char*>(f), reinterpret_cast<const char*>(f) + 12);
-  };
-  for (const auto& t : m.triangles) {
-    const Vec3 &a = m.positions[t[0]], &b = m.positions[t[1]], &c = m.positions[t[2]];
-    put((b - a).cross(c - a).normalized());
-    put(a);
-    put(b);
-    put(c);
-    buf.push_back(0);
-    buf.push_back(0);
-  }
-  out.write(buf.data(), std::streamsize(buf.size()));
-  if (!out) throw Error(path, "write failed");
-}
-
 // ---- measurements in forked children ----------------------------------------------------
 
 // What a child sends back through its pipe (plain bytes: both ends are this same binary).
@@ -476,8 +448,8 @@ void addBenchCommand(CLI::App& root) {
       const std::string curved = (temp.path / "curved-part.stl").string();
       // Written by a child, so this process never holds the generated mesh.
       inChild([&](ChildReport&) {
-        if (teeth > 0) writeBinaryStl(gearPlate(teeth), gear);
-        if (rings > 0) writeBinaryStl(curvedPart(rings), curved);
+        if (teeth > 0) writeBinaryStl(gearPlate(teeth), gear, "dualgrasp bench generated mesh");
+        if (rings > 0) writeBinaryStl(curvedPart(rings), curved, "dualgrasp bench generated mesh");
       });
       if (teeth > 0)
         inputs.push_back({"generated gear plate", gear, "generated: gear plate, " + std::to_string(teeth) + " teeth"});

@@ -247,7 +247,7 @@ void addSnapshotCommand(CLI::App& root) {
       render::SnapshotScenes scenes;
     };
     std::future<Loaded> job = std::async(std::launch::async, [&]() {
-      Loaded l{loadDualModel(a->file, mo), {}, {}};
+      Loaded l{loadDualModel(a->file, mo), {}, {}, {}};
       if (a->pair) {
         const GripperParams gripper = resolveGripper(a->gripper, l.model.diagonal, &l.note);
         const PlanResult plan = dg::plan(l.model, gripper);

@@ -27,4 +27,5 @@ target_compile_definitions(bench_viewer PRIVATE
   DUALGRASP_BINARY="${CMAKE_BINARY_DIR}/bin/dualgrasp"
   DUALGRASP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   DUALGRASP_CORPUS_DIR="${CMAKE_SOURCE_DIR}/../shared/corpus")
+target_link_libraries(bench_viewer PRIVATE dualgrasp_core)
 add_dependencies(bench_viewer dualgrasp)

@@ -66,30 +66,17 @@ std::string sphereFile(int triangles, bool stl = false) {
                ("dg_bench_sphere_" + std::to_string(triangles) + (stl ? ".stl" : ".obj"));
   if (!fs::exists(p)) {
     const TriangleMesh m = sphere(triangles);
-    const fs::path part = p.string() + ".part";
-    {
-      std::ofstream out(part, std::ios::binary);
-      if (stl) {
-        char header[80] = "dualgrasp bench sphere";
-        out.write(header, 80);
-        const std::uint32_t n = std::uint32_t(m.triangles.size());
-        out.write(reinterpret_cast<const char*>(&n), 4);
-        for (const auto& t : m.triangles) {
-          float rec[12] = {};
-          const Vec3 nrm = (m.positions[t[1]] - m.positions[t[0]]).cross(m.positions[t[2]] - m.positions[t[0]]).normalized();
-          for (int k = 0; k < 3; ++k) rec[k] = float(nrm[k]);
-          for (int c = 0; c < 3; ++c)
-            for (int k = 0; k < 3; ++k) rec[3 + 3 * c + k] = float(m.positions[t[c]][k]);
-          out.write(reinterpret_cast<const char*>(rec), sizeof rec);
-          const std::uint16_t attr = 0;
-          out.write(reinterpret_cast<const char*>(&attr), 2);
-        }
-      } else {
+    if (stl) {
+      writeBinaryStl(m, p.string(), "dualgrasp bench sphere");
+    } else {
+      const fs::path part = p.string() + ".part";
+      {
+        std::ofstream out(part);
         for (const Vec3& v : m.positions) out << "v " << v.x() << ' ' << v.y() << ' ' << v.z() << '\n';
         for (const auto& t : m.triangles) out << "f " << t[0] + 1 << ' ' << t[1] + 1 << ' ' << t[2] + 1 << '\n';
       }
+      fs::rename(part, p);
     }
-    fs::rename(part, p);
   }
   return p.string();
 }

@@ -30,7 +30,11 @@
 #include <string>
 #include <vector>
 
+#include "core/mesh.h"
+
 namespace fs = std::filesystem;
+using dg::TriangleMesh;
+using dg::writeBinaryStl;
 
 namespace {
 
@@ -51,20 +55,13 @@ void writeSphereStl(const std::string& path, int nu, int nv, double wobble = 0.0
       if (j > 0) tris.push_back({a, c, b});
       if (j < nv - 1) tris.push_back({a, d, c});
     }
-  std::ofstream out(path, std::ios::binary);
-  char header[80] = "bench_viewer UV sphere";
-  out.write(header, 80);
-  const std::uint32_t n = std::uint32_t(tris.size());
-  out.write(reinterpret_cast<const char*>(&n), 4);
+  TriangleMesh mesh;
   for (const auto& t : tris) {
-    float f[12] = {0, 0, 0};
-    for (int k = 0; k < 3; ++k)
-      for (int j = 0; j < 3; ++j) f[3 + 3 * k + j] = float(t[size_t(k)][size_t(j)]);
-    out.write(reinterpret_cast<const char*>(f), sizeof f);
-    const std::uint16_t attr = 0;
-    out.write(reinterpret_cast<const char*>(&attr), 2);
+    const int first = int(mesh.positions.size());
+    for (const auto& p : t) mesh.positions.emplace_back(p[0], p[1], p[2]);
+    mesh.triangles.push_back({first, first + 1, first + 2});
   }
-  if (!out) throw std::runtime_error(path + ": writing the STL failed");
+  writeBinaryStl(mesh, path, "bench_viewer UV sphere");
 }
 
 struct Row {

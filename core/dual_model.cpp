@@ -49,28 +49,6 @@ HalfEdges buildHalfEdges(const TriangleMesh& m) {
   return he;
 }
 
-struct PlaneFit {
-  Vec3 normal;
-  double offset;
-};
-
-// Least-squares plane through points, oriented along `hint` (§ design: fit to all vertices).
-PlaneFit fitPlane(const std::vector<Vec3>& pts, const Vec3& hint) {
-  Vec3 c = Vec3::Zero();
-  for (const Vec3& p : pts) c += p;
-  c /= double(pts.size());
-  Vec3 n = hint.normalized();
-  if (pts.size() > 3) {
-    Mat3 cov = Mat3::Zero();
-    for (const Vec3& p : pts) cov += (p - c) * (p - c).transpose();
-    Eigen::SelfAdjointEigenSolver<Mat3> es(cov);
-    Vec3 e = es.eigenvectors().col(0);
-    if (e.allFinite() && e.norm() > 0.5) n = e.dot(hint) < 0 ? -e : e;
-  }
-  n.normalize();
-  return {n, n.dot(c)};
-}
-
 // Volume centroid of a closed outward mesh (tetrahedra from a reference point).
 Vec3 volumeCentroid(const TriangleMesh& m, double* volume) {
   Vec3 ref = m.positions.empty() ? Vec3::Zero() : m.positions[0];
@@ -255,12 +233,12 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
   std::vector<std::vector<int>> face_tris(nf);
   for (int t = 0; t < nt; ++t) face_tris[tri_face[t]].push_back(t);
 
-  // Plane of each face fitted to all of its vertices (file frame).
+  // Plane of each face fitted to all of its vertices (file frame; DESIGN.md: fit to all).
   std::vector<PlaneFit> plane(nf);
   std::vector<double> area(nf, 0);
   parallelChunks(size_t(nf), 20000, [&](size_t begin, size_t end) {
     std::vector<int> mark(nv, -1);
-    std::vector<Vec3> pts;
+    std::vector<int> pts;
     for (int f = int(begin); f < int(end); ++f) {
       pts.clear();
       Vec3 hint = Vec3::Zero();
@@ -270,10 +248,10 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
         for (int v : fm.triangles[t])
           if (mark[v] != f) {
             mark[v] = f;
-            pts.push_back(fm.positions[v]);
+            pts.push_back(v);
           }
       }
-      plane[f] = fitPlane(pts, hint.norm() > 0 ? hint : tri_n[face_tris[f][0]]);
+      plane[f] = fitPlane(fm.positions, pts, (hint.norm() > 0 ? hint : tri_n[face_tris[f][0]]).normalized());
     }
   });
 
@@ -469,41 +447,42 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
     // Candidates: facets with the face's normal and offset; the dual predicate (§5.6.2) run on
     // the hull's points decides, and the face joins its closest candidate facet (equal
     // offsets to the last bit: the nearer normal, then the lower facet index).
-    // (A convex surface's facets hold their faces already: every face plane is a hull plane.)
-    std::vector<Vec3> hull_normals(convex_surface ? 0 : hull_file.size());
-    for (size_t i = 0; i < hull_normals.size(); ++i) hull_normals[i] = hull_file[i].normal;
-    const NormalGrid grid(hull_normals, tol.coplanar_angle);
-    const std::vector<HullFacet> none;  // (both lvalues: the conditional copies nothing)
-    const HullSupport support(fm.positions, convex_surface ? none : hull_file);
-    for (int f = 0; f < (convex_surface ? 0 : nf); ++f) {
-      const Vec3 n = plane[f].normal;
-      // Offsets compared where the face is: far from the file's origin a tiny angle moves a
-      // plane's offset a lot.
-      const Vec3& at = fm.positions[fm.triangles[face_tris[f][0]][0]];
-      int match = -1;
-      double best = 16 * off_tol;  // merged facets are refitted; the dual test below is exact
-      double best_cos = -2;
-      grid.near(n, [&](int c) {
-        for (int k = grid.start[size_t(c)]; k < grid.end[size_t(c)]; ++k) {
-          const int i = grid.members[size_t(k)];
-          const HullFacet& h = hull_file[size_t(i)];
-          const double cos = n.dot(h.normal);
-          if (!(cos > cos_tol)) continue;
-          const double doff = std::abs(h.normal.dot(at) - h.offset);
-          if (doff < best || (doff == best && (cos > best_cos || (cos == best_cos && i < match)))) {
-            best = doff;
-            best_cos = cos;
-            match = i;
+    // A convex surface's facets hold their faces already: every face plane is a hull plane.
+    if (!convex_surface) {
+      std::vector<Vec3> hull_normals(hull_file.size());
+      for (size_t i = 0; i < hull_normals.size(); ++i) hull_normals[i] = hull_file[i].normal;
+      const NormalGrid grid(hull_normals, tol.coplanar_angle);
+      const HullSupport support(fm.positions, hull_file);
+      for (int f = 0; f < nf; ++f) {
+        const Vec3 n = plane[f].normal;
+        // Offsets compared where the face is: far from the file's origin a tiny angle moves a
+        // plane's offset a lot.
+        const Vec3& at = fm.positions[fm.triangles[face_tris[f][0]][0]];
+        int match = -1;
+        double best = 16 * off_tol;  // merged facets are refitted; the dual test below is exact
+        double best_cos = -2;
+        grid.near(n, [&](int c) {
+          for (int k = grid.start[size_t(c)]; k < grid.end[size_t(c)]; ++k) {
+            const int i = grid.members[size_t(k)];
+            const HullFacet& h = hull_file[size_t(i)];
+            const double cos = n.dot(h.normal);
+            if (!(cos > cos_tol)) continue;
+            const double doff = std::abs(h.normal.dot(at) - h.offset);
+            if (doff < best || (doff == best && (cos > best_cos || (cos == best_cos && i < match)))) {
+              best = doff;
+              best_cos = cos;
+              match = i;
+            }
           }
-        }
-      });
-      if (match < 0) continue;
-      // Dualized about the centroid here; the model frame's origin may differ by the clearance
-      // shift, which changes no side of any plane by more than the tolerance.
-      const double d = plane[f].offset - plane[f].normal.dot(centroid);
-      if (std::abs(d) > 0 && support.isHullPlane(dualPoint(plane[f].normal, d), centroid, off_tol / std::abs(d),
-                                                 hull_file[match].polygon_ids[0]))
-        hull_file[match].faces.push_back(f);
+        });
+        if (match < 0) continue;
+        // Dualized about the centroid here; the model frame's origin may differ by the clearance
+        // shift, which changes no side of any plane by more than the tolerance.
+        const double d = plane[f].offset - plane[f].normal.dot(centroid);
+        if (std::abs(d) > 0 && support.isHullPlane(dualPoint(plane[f].normal, d), centroid, off_tol / std::abs(d),
+                                                   hull_file[match].polygon_ids[0]))
+          hull_file[match].faces.push_back(f);
+      }
     }
     for (HullFacet& h : hull_file) {
       double best = -1;

@@ -114,9 +114,9 @@ double polygonArea(const std::vector<Vec3>& poly, const Vec3& n) {
 // estimate: the plane refitted to all its points (least squares) so merged pieces share one
 // plane, the boundary polygon, area and dual point. Scratch space is kept between facets.
 struct FacetBuilder {
-  std::vector<int> ids, chain;
+  std::vector<int> ids, boundary;
   std::vector<std::pair<Vec2, int>> scratch;
-  std::vector<size_t> hull_chain;
+  std::vector<size_t> chain;
 
   // `fitted`: outward and offset are that plane already (no refit).
   void finish(const std::vector<Vec3>& points, const Vec3& outward, HullFacet& h,
@@ -127,26 +127,16 @@ struct FacetBuilder {
       h.normal = outward;
       h.offset = *fitted_offset;
     } else {
-      Vec3 c = Vec3::Zero();
-      for (int k : ids) c += points[size_t(k)];
-      c /= double(ids.size());
-      h.normal = outward;
-      if (ids.size() > 3) {
-        Mat3 cov = Mat3::Zero();
-        for (int k : ids) cov += (points[size_t(k)] - c) * (points[size_t(k)] - c).transpose();
-        Eigen::SelfAdjointEigenSolver<Mat3> es(cov);
-        Vec3 n = es.eigenvectors().col(0);
-        h.normal = n.dot(outward) < 0 ? -n : n;
-      }
-      h.normal.normalize();
-      h.offset = h.normal.dot(c);
+      const PlaneFit p = fitPlane(points, ids, outward);
+      h.normal = p.normal;
+      h.offset = p.offset;
     }
     h.points = ids;
-    facetPolygon(points, ids, h.normal, scratch, hull_chain, chain);
-    h.polygon_ids = chain;
+    facetPolygon(points, ids, h.normal, scratch, chain, boundary);
+    h.polygon_ids = boundary;
     h.polygon.clear();
-    h.polygon.reserve(chain.size());
-    for (int k : chain) h.polygon.push_back(points[size_t(k)]);
+    h.polygon.reserve(boundary.size());
+    for (int k : boundary) h.polygon.push_back(points[size_t(k)]);
     h.area = polygonArea(h.polygon, h.normal);
     h.dual = std::abs(h.offset) > 0 ? Vec3(h.normal / h.offset) : Vec3::Zero();
   }
@@ -180,6 +170,22 @@ void sortFacets(std::vector<HullFacet>& facets) {
 }
 
 }  // namespace
+
+PlaneFit fitPlane(const std::vector<Vec3>& points, const std::vector<int>& ids, const Vec3& outward) {
+  Vec3 c = Vec3::Zero();
+  for (int k : ids) c += points[size_t(k)];
+  c /= double(ids.size());
+  Vec3 n = outward;
+  if (ids.size() > 3) {
+    Mat3 cov = Mat3::Zero();
+    for (int k : ids) cov += (points[size_t(k)] - c) * (points[size_t(k)] - c).transpose();
+    Eigen::SelfAdjointEigenSolver<Mat3> es(cov);
+    const Vec3 e = es.eigenvectors().col(0);
+    if (e.allFinite() && e.norm() > 0.5) n = e.dot(outward) < 0 ? -e : e;
+  }
+  n.normalize();
+  return {n, n.dot(c)};
+}
 
 NormalGrid::NormalGrid(const std::vector<Vec3>& normals, double angle) {
   // Normals within θ of each other differ by less than 2 sin(θ/2) < θ in every coordinate;

@@ -38,6 +38,17 @@ struct HullOptions {
 // lexicographically (so by smallest point index first).
 std::vector<HullFacet> convexHull(const std::vector<Vec3>& points, const HullOptions& options = {});
 
+// A plane n·x = offset, n unit.
+struct PlaneFit {
+  Vec3 normal = Vec3::Zero();
+  double offset = 0;
+};
+
+// Least-squares plane through points[ids] (summed in the order given), its normal oriented
+// along `outward`; with three points or fewer, `outward`'s direction through their centroid.
+// Frame and units: the points'.
+PlaneFit fitPlane(const std::vector<Vec3>& points, const std::vector<int>& ids, const Vec3& outward);
+
 // A convex closed surface by planes, flat: plane k holds the triangles
 // triangles[first[k] .. first[k + 1]) (point indices) and the model faces
 // faces[face_first[k] .. face_first[k + 1]); `outward` is an outward normal per plane. Where

@@ -571,4 +571,44 @@ LoadedMesh loadMesh(const std::string& path, const LoadOptions& options) {
   return prepareMesh(importMesh(path), path, options);
 }
 
+void writeBinaryStl(const TriangleMesh& m, const std::string& path, const std::string& header) {
+  const std::string part = path + ".part";
+  {
+    std::ofstream out(part, std::ios::binary | std::ios::trunc);
+    if (!out) throw Error(path, "cannot open for writing");
+    char head[80] = {};
+    std::snprintf(head, sizeof head, "%s", header.c_str());
+    out.write(head, 80);
+    const std::uint32_t count = std::uint32_t(m.triangles.size());
+    out.write(reinterpret_cast<const char*>(&count), 4);
+    std::vector<char> buf;
+    buf.reserve(std::size_t(50) * m.triangles.size());
+    auto put = [&](const Vec3& v) {
+      const float f[3] = {float(v.x()), float(v.y()), float(v.z())};
+      buf.insert(buf.end(), reinterpret_cast<const char*>(f), reinterpret_cast<const char*>(f) + 12);
+    };
+    for (const auto& t : m.triangles) {
+      const Vec3 &a = m.positions[size_t(t[0])], &b = m.positions[size_t(t[1])], &c = m.positions[size_t(t[2])];
+      put((b - a).cross(c - a).normalized());
+      put(a);
+      put(b);
+      put(c);
+      buf.push_back(0);
+      buf.push_back(0);
+    }
+    out.write(buf.data(), std::streamsize(buf.size()));
+    if (!out) {
+      std::error_code ec;
+      std::filesystem::remove(part, ec);
+      throw Error(path, "write failed");
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(part, path, ec);
+  if (ec) {
+    std::filesystem::remove(part, ec);
+    throw Error(path, "cannot write: " + ec.message());
+  }
+}
+
 }  // namespace dg

@@ -59,6 +59,11 @@ LoadedMesh loadMesh(const std::string& path, const LoadOptions& options = {});
 // triangles face inward.
 double signedVolume(const TriangleMesh& mesh);
 
+// Writes the mesh as binary STL (float32, little-endian, facet normals from the winding), the
+// 80-byte header starting with `header`. Written to PATH.part and renamed, so PATH is whole or
+// absent; throws dg::Error naming the path when it cannot be written.
+void writeBinaryStl(const TriangleMesh& mesh, const std::string& path, const std::string& header = "dualgrasp");
+
 // Axis-aligned bounding-box diagonal length of the positions (0 for none).
 double boundingDiagonal(const std::vector<Vec3>& positions);
 

@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 
+#include "core/mesh.h"
 #include "viewer_window.h"
 
 namespace dg::test {
@@ -31,20 +32,13 @@ void writeSphereStl(const std::string& path, int nu, int nv) {
       if (j > 0) tris.push_back({a, c, b});
       if (j < nv - 1) tris.push_back({a, d, c});
     }
-  std::ofstream out(path, std::ios::binary);
-  char header[80] = "test_viewer_load UV sphere";
-  out.write(header, 80);
-  const std::uint32_t n = std::uint32_t(tris.size());
-  out.write(reinterpret_cast<const char*>(&n), 4);
+  TriangleMesh mesh;
   for (const auto& t : tris) {
-    float f[12] = {0, 0, 0};
-    for (int k = 0; k < 3; ++k)
-      for (int j = 0; j < 3; ++j) f[3 + 3 * k + j] = t[size_t(k)][size_t(j)];
-    out.write(reinterpret_cast<const char*>(f), sizeof f);
-    const std::uint16_t attr = 0;
-    out.write(reinterpret_cast<const char*>(&attr), 2);
+    const int first = int(mesh.positions.size());
+    for (const auto& p : t) mesh.positions.emplace_back(p[0], p[1], p[2]);
+    mesh.triangles.push_back({first, first + 1, first + 2});
   }
-  ASSERT_TRUE(bool(out));
+  ASSERT_NO_THROW(writeBinaryStl(mesh, path, "test_viewer_load UV sphere"));
 }
 
 // The `load NAME status= seconds= frames= faces=` lines of wait-load, in order.
