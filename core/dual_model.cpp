@@ -23,29 +23,39 @@ struct HalfEdges {
   std::vector<int> vert_he;  // one half-edge leaving each vertex
 };
 
-// Twins by sorting (min, max) vertex keys: O(T log T), no per-edge allocation. The mesh is a
-// closed oriented 2-manifold (prepareMesh guarantees it), so every key occurs exactly twice.
+// Twins by bucketing each edge's half-edges on its lower vertex (counting sort) and sorting each
+// bucket on the higher one: near-linear, no per-edge allocation, and no scan that grows with a
+// vertex's valence (a cap fanned from one centre puts 250 000 edges on it). The mesh is a closed
+// oriented 2-manifold (prepareMesh guarantees it), so every edge occurs exactly twice.
 HalfEdges buildHalfEdges(const TriangleMesh& m) {
   const int nh = int(m.triangles.size()) * 3;
-  std::vector<std::pair<uint64_t, int>> keys(nh);
-  for (int h = 0; h < nh; ++h) {
-    uint64_t a = uint32_t(m.triangles[h / 3][h % 3]);
-    uint64_t b = uint32_t(m.triangles[h / 3][(h % 3 + 1) % 3]);
-    keys[h] = {a < b ? (a << 32 | b) : (b << 32 | a), h};
+  const size_t nv = m.positions.size();
+  auto from = [&](int h) { return m.triangles[size_t(h / 3)][size_t(h % 3)]; };
+  auto to = [&](int h) { return m.triangles[size_t(h / 3)][size_t((h % 3 + 1) % 3)]; };
+  std::vector<int> first(nv + 1, 0);
+  for (int h = 0; h < nh; ++h) ++first[size_t(std::min(from(h), to(h))) + 1];
+  for (size_t v = 0; v < nv; ++v) first[v + 1] += first[v];
+  std::vector<std::pair<int, int>> bucket(static_cast<size_t>(nh));  // (higher vertex, h)
+  {
+    std::vector<int> fill(first.begin(), first.end() - 1);
+    for (int h = 0; h < nh; ++h) {
+      const int a = from(h), b = to(h);
+      bucket[size_t(fill[size_t(std::min(a, b))]++)] = {std::max(a, b), h};
+    }
   }
-  std::sort(keys.begin(), keys.end());
   HalfEdges he;
-  he.twin.assign(nh, -1);
-  for (int i = 0; i + 1 < nh; i += 2) {
-    if (keys[i].first != keys[i + 1].first) throw Error("mesh is not closed (internal)");
-    he.twin[keys[i].second] = keys[i + 1].second;
-    he.twin[keys[i + 1].second] = keys[i].second;
+  he.twin.assign(size_t(nh), -1);
+  for (size_t v = 0; v < nv; ++v) {
+    const auto b = bucket.begin() + first[v], e = bucket.begin() + first[v + 1];
+    std::sort(b, e);
+    for (auto it = b; it != e; it += 2) {
+      if (it + 1 == e || it[0].first != it[1].first) throw Error("mesh is not closed (internal)");
+      he.twin[size_t(it[0].second)] = it[1].second;
+      he.twin[size_t(it[1].second)] = it[0].second;
+    }
   }
-  he.vert_he.assign(m.positions.size(), -1);
-  for (int h = 0; h < nh; ++h) {
-    int v = m.triangles[h / 3][h % 3];
-    if (he.vert_he[v] < 0) he.vert_he[v] = h;
-  }
+  he.vert_he.assign(nv, -1);
+  for (int h = nh - 1; h >= 0; --h) he.vert_he[size_t(from(h))] = h;  // the smallest h from each vertex
   return he;
 }
 
@@ -162,7 +172,7 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
   const HullOptions hopt{tol.coplanar_angle, tol.coplanar_offset};
   const HalfEdges he = buildHalfEdges(fm);
   const bool maybe_convex = noReflexEdge(fm, he, tol.coplanar_offset * diag);
-  constexpr int kParallelHullVertices = 50000;
+  constexpr int kParallelHullVertices = 2000;
   std::future<std::vector<HullFacet>> hull_job;
   if (!maybe_convex)
     hull_job = std::async(nv >= kParallelHullVertices ? std::launch::async : std::launch::deferred,
@@ -179,9 +189,13 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
   }
   // Seeds in decreasing area: a large triangle's normal is the most reliable plane estimate.
   std::vector<int> order(nt);
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int a, int b) { return tri_area[a] > tri_area[b]; });
+  {
+    // (−area, index) pairs: the stable order of decreasing area, sorted without indirection.
+    std::vector<std::pair<double, int>> by_area(static_cast<size_t>(nt));
+    for (int t = 0; t < nt; ++t) by_area[size_t(t)] = {-tri_area[size_t(t)], t};
+    std::sort(by_area.begin(), by_area.end());
+    for (int t = 0; t < nt; ++t) order[size_t(t)] = by_area[size_t(t)].second;
+  }
   const double cos_tol = std::cos(tol.coplanar_angle);
   const double off_tol = tol.coplanar_offset * diag;
   std::vector<int> region(nt, -1);
@@ -258,31 +272,35 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
   // Faces with equal planes (B and C of Fig. 1) are one plane for counting vertex planes.
   std::vector<int> plane_class(nf);
   {
-    std::vector<int> idx(nf);
-    std::iota(idx.begin(), idx.end(), 0);
     // Greedy in offset order; candidates come from a grid on the normals, since a window on the
     // offset alone is quadratic when all planes are at one distance (a sphere about the origin).
-    std::vector<Vec3> normals(nf);
-    for (int f = 0; f < nf; ++f) normals[f] = plane[f].normal;
-    const NormalGrid grid(normals, tol.coplanar_angle);
-    std::vector<int> cls(nf, -1);
-    int ncls = 0;
+    // The grid holds offset ranks, so a cell's members are in offset order and the scan of one
+    // stops at the first plane beyond the offset tolerance (curved CAD surfaces put dozens of
+    // faces in one cell).
+    std::vector<int> idx(nf);
+    std::iota(idx.begin(), idx.end(), 0);
     std::sort(idx.begin(), idx.end(), [&](int a, int b) { return plane[a].offset < plane[b].offset; });
+    std::vector<Vec3> normals(nf);
+    for (int i = 0; i < nf; ++i) normals[i] = plane[idx[i]].normal;
+    const NormalGrid grid(normals, tol.coplanar_angle);
+    std::vector<int> cls(nf, -1);  // by offset rank
+    int ncls = 0;
     for (int i = 0; i < nf; ++i) {
-      const int a = idx[i];
-      if (cls[a] >= 0) continue;
-      cls[a] = ncls++;
-      // Unclassified faces all come later in offset order than a.
-      grid.near(plane[a].normal, [&](int c) {
-        for (int k = grid.start[c]; k < grid.end[c]; ++k) {
-          const int b = grid.members[k];
-          if (cls[b] < 0 && plane[b].offset - plane[a].offset <= off_tol &&
-              plane[a].normal.dot(plane[b].normal) > cos_tol)
-            cls[b] = cls[a];
+      if (cls[i] >= 0) continue;
+      cls[i] = ncls++;
+      const PlaneFit& pa = plane[idx[i]];
+      // Unclassified faces all come later in offset order than this one.
+      grid.near(pa.normal, [&](int c) {
+        const auto first = grid.members.begin() + grid.start[c], last = grid.members.begin() + grid.end[c];
+        for (auto it = std::upper_bound(first, last, i); it != last; ++it) {
+          const int r = *it;
+          const PlaneFit& pb = plane[idx[r]];
+          if (pb.offset - pa.offset > off_tol) break;
+          if (cls[r] < 0 && pa.normal.dot(pb.normal) > cos_tol) cls[r] = cls[i];
         }
       });
     }
-    plane_class = cls;
+    for (int i = 0; i < nf; ++i) plane_class[idx[i]] = cls[i];
   }
 
   // ---- 2. Vertex table (§3.1.2): faces around each vertex in cyclic order, counter-clockwise

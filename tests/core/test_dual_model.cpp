@@ -287,3 +287,46 @@ TEST(Names, FaceLabels) {
   EXPECT_EQ(faceName(27), "AB");
   EXPECT_EQ(faceName(26 + 26 * 26), "AAA");
 }
+
+// A gear prism whose caps are fanned from one centre each (the bench's generated plate, the
+// valence of a centre is the outline's length): every side quad is one face, the centres lie on
+// one plane only and are dropped, each rim point has three faces, and the two reflex points of
+// each tooth carry the concave edges. Counts by hand: outline n = 4·teeth points.
+TEST(Topology, CapsFannedFromOneCentre) {
+  const int teeth = 5000, n = 4 * teeth;
+  const double phase[4] = {0.0, 0.2, 0.5, 0.7}, radius[4] = {90, 100, 100, 90};
+  TriangleMesh g;
+  for (int z = 0; z < 2; ++z)
+    for (int i = 0; i < n; ++i) {
+      const double a = 2 * M_PI * (i / 4 + phase[i % 4]) / teeth;
+      g.positions.emplace_back(radius[i % 4] * std::cos(a), radius[i % 4] * std::sin(a), 20.0 * z);
+    }
+  g.positions.emplace_back(0, 0, 0);
+  g.positions.emplace_back(0, 0, 20);
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    g.triangles.push_back({2 * n, j, i});
+    g.triangles.push_back({2 * n + 1, n + i, n + j});
+    g.triangles.push_back({i, j, n + j});
+    g.triangles.push_back({i, n + j, n + i});
+  }
+  const DualModel m = buildDualModel(asLoaded(g, "gear"));
+  ASSERT_EQ(m.faces.size(), size_t(n + 2));
+  ASSERT_EQ(m.vertices.size(), size_t(2 * n));
+  ASSERT_EQ(m.edges.size(), size_t(3 * n));
+  int caps = 0;
+  for (const Face& f : m.faces) {
+    if (f.triangles.size() == size_t(n)) {
+      ++caps;
+      ASSERT_EQ(f.loops.size(), 1u);
+      EXPECT_EQ(f.loops[0].size(), size_t(n));
+    } else {
+      EXPECT_EQ(f.triangles.size(), 2u);
+      EXPECT_EQ(f.loops[0].size(), 4u);
+    }
+  }
+  EXPECT_EQ(caps, 2);
+  for (const Vertex& v : m.vertices) EXPECT_EQ(v.faces.size(), 3u);
+  EXPECT_EQ(std::count_if(m.edges.begin(), m.edges.end(), [](const Edge& e) { return !e.convex; }), n / 2);
+  EXPECT_FALSE(m.convex);
+}
