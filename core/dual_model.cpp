@@ -579,40 +579,53 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
     F.sign = dualSign(F.offset);
     F.area = area[f];
     F.triangles = std::move(face_tris[f]);  // not needed any more
-    // Loops: outer first (largest positive area about the normal), then holes.
-    struct L {
-      std::vector<int> verts, nbrs;
-      double signed_area;
-    };
-    std::vector<L> ls;
-    for (const auto& loop : loops_he[f]) {
-      L l;
-      Vec3 s = Vec3::Zero();
+    // Loops: outer first (largest positive area about the normal), then holes. Written in
+    // place (one allocation per loop and list); reordered only when a face has holes.
+    const auto& lhe = loops_he[f];
+    F.loops.resize(lhe.size());
+    F.neighbors.resize(lhe.size());
+    double single_area = 0;
+    std::vector<double> areas(lhe.size() > 1 ? lhe.size() : 0);
+    double* signed_area = lhe.size() > 1 ? areas.data() : &single_area;
+    for (size_t l = 0; l < lhe.size(); ++l) {
+      const auto& loop = lhe[l];
+      auto vert = [&](size_t k) { return fm.triangles[size_t(loop[k] / 3)][size_t(loop[k] % 3)]; };
+      Vec3 sum = Vec3::Zero();
+      size_t kept = 0;
       for (size_t k = 0; k < loop.size(); ++k) {
-        int a = fm.triangles[loop[k] / 3][loop[k] % 3];
-        int b = fm.triangles[loop[(k + 1) % loop.size()] / 3][loop[(k + 1) % loop.size()] % 3];
-        s += (fm.positions[a] - origin).cross(fm.positions[b] - origin);
+        sum += (fm.positions[size_t(vert(k))] - origin).cross(fm.positions[size_t(vert((k + 1) % loop.size()))] - origin);
+        kept += keep[size_t(vert(k))];
       }
-      l.signed_area = 0.5 * s.dot(plane[f].normal);
+      signed_area[l] = 0.5 * sum.dot(plane[f].normal);
       // Start the loop at a kept vertex; each kept vertex opens an edge to the next kept one
       // whose neighbour face is the face across its first half-edge.
       size_t start = 0;
-      while (start < loop.size() && !keep[fm.triangles[loop[start] / 3][loop[start] % 3]]) ++start;
+      while (start < loop.size() && !keep[size_t(vert(start))]) ++start;
+      auto& verts = F.loops[l];
+      auto& nbrs = F.neighbors[l];
+      verts.reserve(kept);
+      nbrs.reserve(kept);
       for (size_t k = 0; k < loop.size(); ++k) {
-        int h = loop[(start + k) % loop.size()];
-        int v = fm.triangles[h / 3][h % 3];
-        if (keep[v]) {
-          l.verts.push_back(vid[v]);
-          l.nbrs.push_back(tri_face[he.twin[h] / 3]);
+        const size_t i = (start + k) % loop.size();
+        const int v = vert(i);
+        if (keep[size_t(v)]) {
+          verts.push_back(vid[size_t(v)]);
+          nbrs.push_back(tri_face[size_t(he.twin[size_t(loop[i])] / 3)]);
         }
       }
-      ls.push_back(std::move(l));
     }
-    std::stable_sort(ls.begin(), ls.end(),
-                     [](const L& a, const L& b) { return a.signed_area > b.signed_area; });
-    for (auto& l : ls) {
-      F.loops.push_back(std::move(l.verts));
-      F.neighbors.push_back(std::move(l.nbrs));
+    if (lhe.size() > 1) {
+      std::vector<size_t> by_area(lhe.size());
+      std::iota(by_area.begin(), by_area.end(), size_t(0));
+      std::stable_sort(by_area.begin(), by_area.end(),
+                       [&](size_t x, size_t y) { return signed_area[x] > signed_area[y]; });
+      std::vector<std::vector<int>> loops(lhe.size()), nbrs(lhe.size());
+      for (size_t i = 0; i < by_area.size(); ++i) {
+        loops[i] = std::move(F.loops[by_area[i]]);
+        nbrs[i] = std::move(F.neighbors[by_area[i]]);
+      }
+      F.loops = std::move(loops);
+      F.neighbors = std::move(nbrs);
     }
   }
   });

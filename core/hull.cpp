@@ -191,7 +191,9 @@ NormalGrid::NormalGrid(const std::vector<Vec3>& normals, double angle) {
   // Normals within θ of each other differ by less than 2 sin(θ/2) < θ in every coordinate;
   // `reach` adds a margin far above rounding.
   const double a = std::max(std::abs(angle), 1e-9);
-  cell = 2 * a;
+  // Cells no narrower than 2^-17, so that an index fits in 21 bits (wider cells only add
+  // candidates; callers test the angle themselves).
+  cell = std::max(2 * a, std::ldexp(1.0, -17));
   reach = a * (1 + 1e-9) + 1e-15;
   std::vector<std::pair<Key, int>> all(normals.size());
   for (size_t i = 0; i < normals.size(); ++i) all[i] = {cellOf(normals[i]), int(i)};
@@ -215,23 +217,6 @@ NormalGrid::NormalGrid(const std::vector<Vec3>& normals, double angle) {
     while (slots[s] >= 0) s = (s + 1) & mask;
     slots[s] = int(c);
   }
-}
-
-uint64_t NormalGrid::hash(const Key& k) {
-  const uint64_t h = uint64_t(k[0]) * 0x9E3779B97F4A7C15ull ^ uint64_t(k[1]) * 0xC2B2AE3D27D4EB4Full ^
-                     uint64_t(k[2]) * 0x165667B19E3779F9ull;
-  return h ^ (h >> 29);
-}
-
-NormalGrid::Key NormalGrid::cellOf(const Vec3& n) const {
-  return {int64_t(std::floor(n.x() / cell)), int64_t(std::floor(n.y() / cell)),
-          int64_t(std::floor(n.z() / cell))};
-}
-
-int NormalGrid::find(const Key& k) const {
-  for (size_t s = hash(k) & mask; slots[s] >= 0; s = (s + 1) & mask)
-    if (keys[size_t(slots[s])] == k) return slots[s];
-  return -1;
 }
 
 std::vector<HullFacet> convexHull(const std::vector<Vec3>& points, const HullOptions& options) {
