@@ -164,9 +164,9 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
   model.diagonal = boundingDiagonal(fm.positions);
   const double diag = model.diagonal;
 
-  // The hull needs only the vertices: on large meshes qhull runs beside steps 1–3 (its own qhT,
-  // so reentrant); an exception reaches get() below. Small ones build it in place: a thread
-  // costs more there than it saves (CAD parts of a few thousand vertices take milliseconds).
+  // The hull needs only the vertices: from 2 000 of them qhull runs beside steps 1–3 (its own
+  // qhT, so reentrant); an exception reaches get() below. Smaller ones build it in place: a
+  // first thread in a process (stack, malloc arena) costs about as much as qhull's ~1 ms there.
   // A surface with no reflex edge between its triangles may be convex: its hull then comes from
   // its own faces (decided after step 3), and qhull runs only when that fails.
   const HullOptions hopt{tol.coplanar_angle, tol.coplanar_offset};
