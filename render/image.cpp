@@ -12,6 +12,14 @@
 
 namespace dg::render {
 
+namespace {
+// libstb's writer tries all five PNG filters on every row and runs its deflate at level 8:
+// ~0.12 s for a 1600×800 render. One filter (Sub: flat-shaded renders are long horizontal runs)
+// at level 1 takes about half that; the files are the same pixels, 6 % smaller on a dense
+// render and up to a quarter larger on the figures. Set once, before main, never changed.
+[[maybe_unused]] const bool kFastPng = (stbi_write_force_png_filter = 1, stbi_write_png_compression_level = 1, true);
+}  // namespace
+
 std::vector<std::uint8_t> encodePng(const Image& image) {
   if (image.width <= 0 || image.height <= 0 ||
       image.rgba.size() != size_t(image.width) * image.height * 4)

@@ -2,6 +2,8 @@
 // at projected face centres and dual points, overlay ids, determinism.
 #include <gtest/gtest.h>
 
+#include <stb_image.h>
+
 #include <cmath>
 
 #include "hand_models.h"
@@ -107,6 +109,26 @@ TEST(Snapshot, ImageSizeFormatAndBothHalvesDrawn) {
   EXPECT_EQ(png[1], 'P');
   EXPECT_EQ(png[2], 'N');
   EXPECT_EQ(png[3], 'G');
+}
+
+// The PNG encoder (stb's writer over zlib) is lossless: a decoder gives back every pixel, and the
+// file is far smaller than the raw pixels.
+TEST(Snapshot, PngDecodesToTheRenderedPixels) {
+  DG_REQUIRE_GL();
+  const Snapshot s = renderSnapshot(*gl().renderer, dg::testing::lPrism(), {}, small());
+  const Image& im = s.frame.color;
+  const std::vector<std::uint8_t> png = encodePng(im);
+  int w = 0, h = 0, n = 0;
+  unsigned char* px = stbi_load_from_memory(png.data(), int(png.size()), &w, &h, &n, 3);
+  ASSERT_NE(px, nullptr) << stbi_failure_reason();
+  EXPECT_EQ(w, im.width);
+  EXPECT_EQ(h, im.height);
+  long wrong = 0;
+  for (size_t i = 0; i < size_t(w) * size_t(h); ++i)
+    for (int k = 0; k < 3; ++k) wrong += px[3 * i + size_t(k)] != im.rgba[4 * i + size_t(k)];
+  stbi_image_free(px);
+  EXPECT_EQ(wrong, 0);
+  EXPECT_LT(png.size(), size_t(w) * size_t(h) * 3 / 4);
 }
 
 TEST(Snapshot, IdPassShowsEachVisibleFaceAtItsCentre) {
