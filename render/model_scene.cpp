@@ -210,21 +210,26 @@ std::vector<std::vector<int>> polarFaces(const DualModel& model) {
     }
   }
   std::vector<std::vector<int>> faces;
+  faces.reserve(verts.size());
+  std::vector<std::pair<double, int>> by_angle;
   for (size_t v = 0; v < verts.size(); ++v) {
     auto& fs = around[v];
     if (fs.size() < 3 || !(verts[v].norm() > 0)) continue;
     // The dual points of the facets at hull vertex q lie in q's dual plane; order them by angle
-    // about q's direction, counter-clockwise seen from outside.
+    // about q's direction, counter-clockwise seen from outside (each angle computed once).
     Vec3 axis = verts[v].normalized();
     Vec3 e1 = axis.unitOrthogonal(), e2 = axis.cross(e1);
     Vec3 c = Vec3::Zero();
     for (int h : fs) c += model.hull[size_t(h)].dual;
     c /= double(fs.size());
-    std::sort(fs.begin(), fs.end(), [&](int a, int b) {
-      Vec3 da = model.hull[size_t(a)].dual - c, db = model.hull[size_t(b)].dual - c;
-      return std::atan2(da.dot(e2), da.dot(e1)) < std::atan2(db.dot(e2), db.dot(e1));
-    });
-    faces.push_back(fs);
+    by_angle.clear();
+    for (int h : fs) {
+      const Vec3 d = model.hull[size_t(h)].dual - c;
+      by_angle.emplace_back(std::atan2(d.dot(e2), d.dot(e1)), h);
+    }
+    std::sort(by_angle.begin(), by_angle.end());
+    for (size_t i = 0; i < fs.size(); ++i) fs[i] = by_angle[i].second;
+    faces.push_back(std::move(fs));
   }
   return faces;
 }
@@ -241,6 +246,7 @@ Scene buildRealScene(const DualModel& m, const Overlay& ov, const RealSceneOptio
   const int nf = int(m.faces.size());
 
   if (o.faces) {
+    s.opaque.reserve(s.opaque.size() + 3 * m.mesh.triangles.size());  // one growth, no copies
     for (int f = 0; f < nf; ++f) {
       const Face& face = m.faces[size_t(f)];
       Color c = o.face_colors ? pastel(f) : kFace;
@@ -429,6 +435,7 @@ Scene buildDualScene(const DualModel& m, const Overlay& ov, const DualSceneOptio
 
   const float pr = nf > 2000 ? 2.0f : nf > 300 ? 3.0f : 4.6f;
   {
+    s.points.reserve(s.points.size() + size_t(nf));
     for (int f = 0; f < nf; ++f) {
       const Face& face = m.faces[size_t(f)];
       Vec3 p = show(face.dual);
@@ -488,8 +495,12 @@ Scene buildDualScene(const DualModel& m, const Overlay& ov, const DualSceneOptio
     for (const auto& pf : faces) polar_edges += pf.size();
     const bool all = polar_edges / 2 <= size_t(o.all_edges_up_to);
     const double cos_feature = std::cos(o.feature_angle_deg * M_PI / 180.0);
+    size_t fan_vertices = 0;
+    for (const auto& pf : faces) fan_vertices += pf.size() > 2 ? 3 * (pf.size() - 2) : 0;
+    s.translucent.reserve(s.translucent.size() + fan_vertices);
+    std::vector<Vec3> poly;
     for (const auto& pf : faces) {
-      std::vector<Vec3> poly;
+      poly.clear();
       for (int h : pf) poly.push_back(show(m.hull[size_t(h)].dual));
       // Polar faces are convex (the polar of a convex polytope is convex): a fan from one
       // corner needs n − 2 triangles.
