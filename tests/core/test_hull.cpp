@@ -227,3 +227,43 @@ TEST(Hull, ABodyWithAReflexEdgeRunsQhull) {
   const Vec3 dent = dm.frame.toModel(dented.positions[k]);
   for (const HullFacet& h : dm.hull) EXPECT_LT(h.normal.dot(dent) - h.offset, -1e-6 * dm.diagonal);
 }
+
+// NormalGrid's promise: near(n) visits every cell holding a normal within the angle of n (its
+// members, read as the grid stores them, include all of them), for angles from far below the
+// grid's finest cells (2^-17) to half a radian, on random normals plus the axes and clusters
+// of nearly equal normals. Brute force decides which normals are within the angle.
+TEST(NormalGrid, NearVisitsEveryNormalWithinTheAngle) {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> g(0, 1);
+  std::uniform_real_distribution<double> jitter(-1, 1);
+  std::vector<Vec3> normals;
+  for (int i = 0; i < 400; ++i) normals.push_back(Vec3(g(rng), g(rng), g(rng)).normalized());
+  for (int k = 0; k < 3; ++k)
+    for (double s : {-1.0, 1.0}) normals.push_back(s * Vec3::Unit(k));
+  for (int c = 0; c < 20; ++c) {  // clusters: a normal and neighbours a few angles away
+    const Vec3 n = normals[size_t(c)];
+    for (int i = 0; i < 10; ++i)
+      normals.push_back((n + 1e-6 * Vec3(jitter(rng), jitter(rng), jitter(rng))).normalized());
+  }
+  for (double angle : {1e-9, 1e-6, 4.47e-3, 0.05, 0.5}) {
+    const NormalGrid grid(normals, angle);
+    const double cos_angle = std::cos(angle);
+    for (size_t q = 0; q < normals.size(); q += 3) {
+      std::set<int> seen;
+      grid.near(normals[q], [&](int c) {
+        for (int k = grid.start[size_t(c)]; k < grid.end[size_t(c)]; ++k) seen.insert(grid.members[size_t(k)]);
+      });
+      for (size_t i = 0; i < normals.size(); ++i) {
+        if (normals[q].dot(normals[i]) >= cos_angle) {
+          ASSERT_TRUE(seen.count(int(i))) << "angle " << angle << ": normal " << i << " missed near " << q;
+        }
+      }
+    }
+    // Each normal sits in exactly one cell, and members of a cell are in increasing order.
+    std::vector<int> all(grid.members);
+    std::sort(all.begin(), all.end());
+    for (size_t i = 0; i < all.size(); ++i) ASSERT_EQ(all[i], int(i));
+    for (size_t c = 0; c < grid.start.size(); ++c)
+      EXPECT_TRUE(std::is_sorted(grid.members.begin() + grid.start[c], grid.members.begin() + grid.end[c]));
+  }
+}
