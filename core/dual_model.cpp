@@ -23,35 +23,48 @@ struct HalfEdges {
   std::vector<int> vert_he;  // one half-edge leaving each vertex
 };
 
-// Twins by bucketing each edge's half-edges on its lower vertex (counting sort) and sorting each
-// bucket on the higher one: near-linear, no per-edge allocation, and no scan that grows with a
-// vertex's valence (a cap fanned from one centre puts 250 000 edges on it). The mesh is a closed
+// Items 0..n−1 grouped by key(i) ∈ [0, nkeys) with a counting sort (stable: each group keeps
+// increasing items): group k is order[first[k] .. first[k + 1]).
+struct Buckets {
+  std::vector<int> first, order;
+};
+template <class Key>
+Buckets bucketBy(int n, size_t nkeys, Key key) {
+  Buckets b;
+  b.first.assign(nkeys + 1, 0);
+  for (int i = 0; i < n; ++i) ++b.first[size_t(key(i)) + 1];
+  for (size_t k = 0; k < nkeys; ++k) b.first[k + 1] += b.first[k];
+  b.order.resize(size_t(n));
+  std::vector<int> fill(b.first.begin(), b.first.end() - 1);
+  for (int i = 0; i < n; ++i) b.order[size_t(fill[size_t(key(i))]++)] = i;
+  return b;
+}
+
+// Twins by bucketing each edge's half-edges on its lower vertex and sorting each bucket on the
+// higher one: near-linear, no per-edge allocation, and no scan that grows with a vertex's
+// valence (a cap fanned from one centre puts 250 000 edges on it). The mesh is a closed
 // oriented 2-manifold (prepareMesh guarantees it), so every edge occurs exactly twice.
 HalfEdges buildHalfEdges(const TriangleMesh& m) {
   const int nh = int(m.triangles.size()) * 3;
   const size_t nv = m.positions.size();
   auto from = [&](int h) { return m.triangles[size_t(h / 3)][size_t(h % 3)]; };
   auto to = [&](int h) { return m.triangles[size_t(h / 3)][size_t((h % 3 + 1) % 3)]; };
-  std::vector<int> first(nv + 1, 0);
-  for (int h = 0; h < nh; ++h) ++first[size_t(std::min(from(h), to(h))) + 1];
-  for (size_t v = 0; v < nv; ++v) first[v + 1] += first[v];
-  std::vector<std::pair<int, int>> bucket(static_cast<size_t>(nh));  // (higher vertex, h)
-  {
-    std::vector<int> fill(first.begin(), first.end() - 1);
-    for (int h = 0; h < nh; ++h) {
-      const int a = from(h), b = to(h);
-      bucket[size_t(fill[size_t(std::min(a, b))]++)] = {std::max(a, b), h};
-    }
-  }
+  const Buckets by_lower = bucketBy(nh, nv, [&](int h) { return std::min(from(h), to(h)); });
   HalfEdges he;
   he.twin.assign(size_t(nh), -1);
+  std::vector<std::pair<int, int>> bucket;  // (higher vertex, h) of one lower vertex
   for (size_t v = 0; v < nv; ++v) {
-    const auto b = bucket.begin() + first[v], e = bucket.begin() + first[v + 1];
-    std::sort(b, e);
-    for (auto it = b; it != e; it += 2) {
-      if (it + 1 == e || it[0].first != it[1].first) throw Error("mesh is not closed (internal)");
-      he.twin[size_t(it[0].second)] = it[1].second;
-      he.twin[size_t(it[1].second)] = it[0].second;
+    bucket.clear();
+    for (int i = by_lower.first[v]; i < by_lower.first[v + 1]; ++i) {
+      const int h = by_lower.order[size_t(i)];
+      bucket.emplace_back(std::max(from(h), to(h)), h);
+    }
+    std::sort(bucket.begin(), bucket.end());
+    for (size_t i = 0; i < bucket.size(); i += 2) {
+      if (i + 1 == bucket.size() || bucket[i].first != bucket[i + 1].first)
+        throw Error("mesh is not closed (internal)");
+      he.twin[size_t(bucket[i].second)] = bucket[i + 1].second;
+      he.twin[size_t(bucket[i + 1].second)] = bucket[i].second;
     }
   }
   he.vert_he.assign(nv, -1);
@@ -392,27 +405,20 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
   }
   std::vector<HullFacet> hull_file;
   if (convex_surface) {
-    // Faces grouped by plane class (counting sort, so each group keeps increasing face ids).
+    // Faces grouped by plane class (each group keeps increasing face ids).
     ConvexSurface surface;
-    std::vector<int> class_first(size_t(nf) + 1, 0);
-    std::vector<int> by_class(static_cast<size_t>(nf));
-    for (int f = 0; f < nf; ++f) ++class_first[size_t(plane_class[f]) + 1];
-    for (int c = 0; c < nf; ++c) class_first[size_t(c) + 1] += class_first[size_t(c)];
-    {
-      std::vector<int> fill(class_first.begin(), class_first.end() - 1);
-      for (int f = 0; f < nf; ++f) by_class[size_t(fill[size_t(plane_class[f])]++)] = f;
-    }
+    const Buckets by_class = bucketBy(nf, size_t(nf), [&](int f) { return plane_class[size_t(f)]; });
     surface.triangles.reserve(size_t(nt));
     surface.faces.reserve(size_t(nf));
-    for (int c = 0; c < nf && class_first[size_t(c)] < nf; ++c) {
-      const int b = class_first[size_t(c)], e = class_first[size_t(c) + 1];
+    for (size_t c = 0; c < size_t(nf); ++c) {
+      const int b = by_class.first[c], e = by_class.first[c + 1];
       if (b == e) continue;
       for (int i = b; i < e; ++i) {
-        const int f = by_class[size_t(i)];
+        const int f = by_class.order[size_t(i)];
         surface.faces.push_back(f);
         for (int t : face_tris[f]) surface.triangles.push_back(fm.triangles[t]);
       }
-      const int f0 = by_class[size_t(b)];
+      const int f0 = by_class.order[size_t(b)];
       surface.first.push_back(int(surface.triangles.size()));
       surface.face_first.push_back(int(surface.faces.size()));
       surface.outward.push_back(plane[f0].normal);
@@ -570,6 +576,8 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
 
   model.faces.resize(nf);
   parallelChunks(size_t(nf), 20000, [&](size_t begin, size_t end) {
+  std::vector<double> signed_area;  // per loop of the current face
+  std::vector<size_t> by_area;
   for (int f = int(begin); f < int(end); ++f) {
     Face& F = model.faces[f];
     F.name = faceName(f);
@@ -584,9 +592,7 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
     const auto& lhe = loops_he[f];
     F.loops.resize(lhe.size());
     F.neighbors.resize(lhe.size());
-    double single_area = 0;
-    std::vector<double> areas(lhe.size() > 1 ? lhe.size() : 0);
-    double* signed_area = lhe.size() > 1 ? areas.data() : &single_area;
+    signed_area.assign(lhe.size(), 0);
     for (size_t l = 0; l < lhe.size(); ++l) {
       const auto& loop = lhe[l];
       auto vert = [&](size_t k) { return fm.triangles[size_t(loop[k] / 3)][size_t(loop[k] % 3)]; };
@@ -615,7 +621,7 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
       }
     }
     if (lhe.size() > 1) {
-      std::vector<size_t> by_area(lhe.size());
+      by_area.resize(lhe.size());
       std::iota(by_area.begin(), by_area.end(), size_t(0));
       std::stable_sort(by_area.begin(), by_area.end(),
                        [&](size_t x, size_t y) { return signed_area[x] > signed_area[y]; });

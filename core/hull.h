@@ -74,8 +74,9 @@ struct ConvexSurface {
 // come from the surface. The caller vouches for convexity; frame and units: the points'.
 std::vector<HullFacet> hullOfConvexSurface(const std::vector<Vec3>& points, const ConvexSurface& surface);
 
-// Unit normals bucketed on a grid of cells two angles wide, with exact cell keys: the normals
-// within `angle` of a query lie in at most two cells per axis, and near() visits those cells.
+// Unit normals bucketed on a grid of cells two angles wide (at least 2^-17), with exact cell
+// keys: the normals within `angle` of a query lie in at most two cells per axis, and near()
+// visits those cells.
 // Cell c holds the indices members[start[c] .. end[c]) in increasing order; callers may
 // shrink a cell by compacting its members and lowering end[c].
 struct NormalGrid {

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <set>
 
 #include <Eigen/Geometry>
 
+#include "core/error.h"
 #include "render/ids.h"
 
 namespace dg::render {
@@ -179,33 +179,25 @@ Vec3 compressDual(const Vec3& p, double r0) {
 
 std::vector<std::vector<int>> polarFaces(const DualModel& model) {
   // Hull vertices: the facet polygons' corners. Adjacent facets name a shared corner by the
-  // same mesh point, so a table over the points merges them in linear time (a hull given
-  // without point ids: by exact coordinates, which adjacent facets share too).
+  // same mesh point, so a table over the points merges them in linear time.
   std::vector<Vec3> verts;
   std::vector<std::vector<int>> around;  // facets at each hull vertex
-  const bool by_id = std::all_of(model.hull.begin(), model.hull.end(), [&](const HullFacet& h) {
-    return h.polygon_ids.size() == h.polygon.size() &&
-           std::all_of(h.polygon_ids.begin(), h.polygon_ids.end(),
-                       [&](int i) { return i >= 0 && size_t(i) < model.mesh.positions.size(); });
-  });
-  std::vector<int> index(by_id ? model.mesh.positions.size() : 0, -1);  // mesh point → hull vertex
-  std::map<std::array<double, 3>, int> by_position;  // hulls made without point ids
+  std::vector<int> index(model.mesh.positions.size(), -1);  // mesh point → hull vertex
   for (int h = 0; h < int(model.hull.size()); ++h) {
     const HullFacet& facet = model.hull[size_t(h)];
+    if (facet.polygon_ids.size() != facet.polygon.size())
+      throw Error("hull facet " + std::to_string(h) + " has no point ids for its polygon");
     for (size_t k = 0; k < facet.polygon.size(); ++k) {
-      const Vec3& p = facet.polygon[k];
-      int* slot = nullptr;
-      if (by_id) {
-        slot = &index[size_t(facet.polygon_ids[k])];
-      } else {
-        slot = &by_position.try_emplace({p.x(), p.y(), p.z()}, -1).first->second;
-      }
-      if (*slot < 0) {
-        *slot = int(verts.size());
-        verts.push_back(p);
+      const int id = facet.polygon_ids[k];
+      if (id < 0 || size_t(id) >= index.size())
+        throw Error("hull facet " + std::to_string(h) + " names point " + std::to_string(id) + ", not in the mesh");
+      int& slot = index[size_t(id)];
+      if (slot < 0) {
+        slot = int(verts.size());
+        verts.push_back(facet.polygon[k]);
         around.emplace_back();
       }
-      auto& list = around[size_t(*slot)];
+      auto& list = around[size_t(slot)];
       if (!contains(list, h)) list.push_back(h);
     }
   }

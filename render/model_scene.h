@@ -91,7 +91,8 @@ double dualCompressRadius(const DualModel& model, const DualSceneOptions& option
 Vec3 compressDual(const Vec3& p, double r0);
 
 // The polar of the convex hull (§5.6, Def 5.6.1): its vertices are the hull facets' dual points,
-// one face per hull vertex (dual points of the facets around it, in cyclic order).
+// one face per hull vertex (dual points of the facets around it, in cyclic order). Hull
+// vertices are keyed by HullFacet::polygon_ids; throws dg::Error when a facet lacks them.
 std::vector<std::vector<int>> polarFaces(const DualModel& model);
 
 Scene buildRealScene(const DualModel& model, const Overlay& overlay = {},

@@ -106,18 +106,18 @@ inline DualModel handModel(const std::vector<Vec3>& verts,
         h.normal = nn;
         h.offset = d;
         h.dual = nn / d;
-        std::vector<Vec3> on;
-        for (const Vec3& p : verts)
-          if (std::abs(nn.dot(p) - d) <= eps) on.push_back(p);
+        std::vector<int> on;  // indices of the points on the facet, as HullFacet keeps them
+        for (int i = 0; i < n; ++i)
+          if (std::abs(nn.dot(verts[size_t(i)]) - d) <= eps) on.push_back(i);
+        h.points = on;
         Vec3 ctr = Vec3::Zero();
-        for (const Vec3& p : on) ctr += p;
+        for (int i : on) ctr += verts[size_t(i)];
         ctr /= double(on.size());
         Vec3 e1 = nn.unitOrthogonal(), e2 = nn.cross(e1);
-        std::sort(on.begin(), on.end(), [&](const Vec3& p, const Vec3& q) {
-          return std::atan2((p - ctr).dot(e2), (p - ctr).dot(e1)) <
-                 std::atan2((q - ctr).dot(e2), (q - ctr).dot(e1));
-        });
-        h.polygon = on;
+        auto angle = [&](int i) { return std::atan2((verts[size_t(i)] - ctr).dot(e2), (verts[size_t(i)] - ctr).dot(e1)); };
+        std::sort(on.begin(), on.end(), [&](int i, int j) { return angle(i) < angle(j); });
+        h.polygon_ids = on;
+        for (int i : on) h.polygon.push_back(verts[size_t(i)]);
         for (int f = 0; f < int(m.faces.size()); ++f)
           if ((m.faces[size_t(f)].normal - nn).norm() < 1e-9 && std::abs(m.faces[size_t(f)].offset - d) < eps) {
             h.faces.push_back(f);

@@ -71,7 +71,7 @@ TEST(Polar, OfBuiltModelsConvexOrNot) {
     SCOPED_TRACE(name);
     const DualModel m = loadDualModel(std::string(DUALGRASP_SOURCE_DIR) + "/assets/" + name);
     ASSERT_FALSE(m.hull.empty());
-    ASSERT_EQ(m.hull[0].polygon_ids.size(), m.hull[0].polygon.size());  // the id path
+    ASSERT_EQ(m.hull[0].polygon_ids.size(), m.hull[0].polygon.size());  // polarFaces keys hull vertices by these
     expectPolarOfHull(m);
   }
 }
