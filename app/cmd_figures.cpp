@@ -324,7 +324,7 @@ void addPlaneSquare(Scene& s, const Vec3& c, const Vec3& n, const Vec3& along, d
 // The palm plane of `pose` (§5.5.1): the palm's inner face, z = palm_face_z in the gripper
 // frame; a point on it and its dual point (model frame).
 std::pair<Vec3, Vec3> palmPlane(const GripperParams& g, const GraspPose& pose) {
-  const Mat3 R = gripperRotation(pose.axis, pose.roll);
+  const Mat3 R = gripperRotation(pose);
   const Vec3 zg = R.col(2);
   const Vec3 on = pose.center + R * Vec3(0, 0, gripperGeometry(g, pose.width).palm_face_z);
   return {on, dualPoint(zg, zg.dot(on))};
@@ -364,7 +364,7 @@ Image figPalm(Inputs& in) {
   const GraspPose& pose = *po.pose;
   const auto [on, palm_dual] = palmPlane(l.gripper, pose);
   const std::vector<int> beyond = verticesBeyond(m, palm_dual);
-  const Mat3 R = gripperRotation(pose.axis, pose.roll);
+  const Mat3 R = gripperRotation(pose);
   render::Overlay ov = po.overlay;
   ov.highlight_vertices = beyond;
   ov.caption.clear();

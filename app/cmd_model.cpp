@@ -26,6 +26,7 @@ void addModelCommand(CLI::App& root) {
     opt.rest_face = args->rest;
     opt.body = args->body;
     DualModel m = loadDualModel(args->file, opt);
+    printPrecisionWarning(m);
     Json j;
     if (!args->json.empty()) j = modelJson(m);  // validated before anything is printed
     if (args->json != "-") std::cout << modelSummary(m);

@@ -46,6 +46,7 @@ void addPlanCommand(CLI::App& root) {
     mo.rest_face = a->rest;
     mo.body = a->body;
     DualModel model = loadDualModel(a->file, mo);
+    printPrecisionWarning(model);
     std::string note;
     GripperParams gripper = resolveGripper(a->gripper, model.diagonal, &note);
     std::string source = a->gripper.gripper.empty() ? "default (scaled to the object)" : a->gripper.gripper;

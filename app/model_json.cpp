@@ -1,6 +1,8 @@
 #include "app/model_json.h"
 
 #include <cmath>
+#include <cstdio>
+#include <iostream>
 #include <sstream>
 
 #include "core/error.h"
@@ -23,6 +25,27 @@ Json tolerancesJson(const Tolerances& t) {
               {"degenerate_area", t.degenerate_area}};
 }
 
+Json precisionJson(const DualModel& m) {
+  const double d = m.diagonal > 0 ? m.diagonal : 1.0;
+  const std::string warning = precisionWarning(m);
+  return Json{{"encoding", m.precision.encoding},
+              {"quantization", m.precision.quantization},
+              {"quantization_relative", m.precision.quantization / d},
+              {"position_error", m.precision.positionError()},
+              {"max_abs_coordinate", m.precision.max_abs},
+              {"feature_size", m.feature_size},
+              {"decision_margin", m.decision_margin},
+              {"tolerances_raised", tolerancesRaised(m.requested_tolerances, m.tolerances)},
+              {"requested_tolerances", tolerancesJson(m.requested_tolerances)},
+              {"note", warning.empty() ? Json(nullptr) : Json(warning)},
+              {"units", "file units; quantization_relative and the tolerances relative to the diagonal"}};
+}
+
+void printPrecisionWarning(const DualModel& m) {
+  const std::string w = precisionWarning(m);
+  if (!w.empty()) std::cerr << "note: " << m.source << ": " << w << "\n";
+}
+
 Json frameJson(const ModelFrame& f) {
   Json rot = Json::array();
   for (int r = 0; r < 3; ++r) rot.push_back(vec(f.rotation.row(r).transpose()));
@@ -38,7 +61,8 @@ Json modelJson(const DualModel& m) {
   j["source"] = m.source;
   j["bodies"] = m.bodies;
   j["body"] = m.body;
-  j["tolerances"] = tolerancesJson(m.tolerances);
+  j["tolerances"] = tolerancesJson(m.tolerances);  // in force (raised where the input needs it)
+  j["input_precision"] = precisionJson(m);
   j["frame"] = frameJson(m.frame);
   j["rest_face"] = m.rest_face >= 0 ? Json(m.rest_face) : Json(nullptr);
   j["table_dual"] = vec(m.table_dual);
@@ -111,6 +135,21 @@ std::string modelSummary(const DualModel& m) {
     << constructed << " constructed facets"
     << (m.hull_from_faces ? " (the object's own faces: it is convex)" : "") << "\n";
   o << "  object:    " << (m.convex ? "convex" : "not convex") << ", volume " << m.volume << "\n";
+  {
+    const double d = m.diagonal > 0 ? m.diagonal : 1.0;
+    const Tolerances& t = m.tolerances;
+    char buf[400];
+    std::snprintf(buf, sizeof buf, "  precision: %s coordinates resolved to %.2g (%.2g of the size %.4g); ",
+                  m.precision.encoding.c_str(), m.precision.quantization, m.precision.quantization / d, m.diagonal);
+    o << buf;
+    if (tolerancesRaised(m.requested_tolerances, t))
+      std::snprintf(buf, sizeof buf,
+                    "tolerances raised to weld %.2g, coplanar offset %.2g, clearance %.2g, on-plane %.2g (file units)\n",
+                    t.weld * d, t.coplanar_offset * d, t.plane_clearance * d, t.on_plane * d);
+    else
+      std::snprintf(buf, sizeof buf, "tolerances as requested\n");
+    o << buf;
+  }
   o << "  origin:    volume centroid";
   if (m.frame.origin_shift > 0) o << ", moved by " << m.frame.origin_shift << " to keep every face plane clear";
   o << "\n";

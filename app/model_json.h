@@ -12,6 +12,11 @@ using Json = nlohmann::ordered_json;
 
 Json tolerancesJson(const Tolerances& t);
 Json frameJson(const ModelFrame& f);
+// The input's precision (encoding, quantization, feature size), the tolerances asked for, and
+// the one-line note when the precision limits the model (null otherwise).
+Json precisionJson(const DualModel& m);
+// Prints precisionWarning(m) as one "note: FILE: …" line on stderr when there is one.
+void printPrecisionWarning(const DualModel& m);
 // The whole model document. Throws dg::Error if any number is not finite (never written).
 Json modelJson(const DualModel& m);
 // A few lines: counts, signs, hull, convexity, origin shift, resting face.

@@ -73,7 +73,8 @@ Json planJson(const PlanReportInput& in, bool with_rejected) {
                       {"points_per_pair", in.options.points_per_pair},
                       {"pad_fraction", in.options.validity.pad_fraction},
                       {"unit", in.unit},
-                      {"tolerances", tolerancesJson(m.tolerances)}};
+                      {"tolerances", tolerancesJson(m.tolerances)},
+                      {"input_precision", precisionJson(m)}};
   Json rej;
   for (Reason x : kReasons) rej[reasonName(x)] = count(r.counts, x);
   j["counts"] = Json{{"candidate_pairs", r.counts.candidate_pairs},
@@ -109,7 +110,7 @@ Json planJson(const PlanReportInput& in, bool with_rejected) {
   Json grasps = Json::array();
   for (const Grasp& gr : r.grasps) {
     const PairResult& p = r.pairs[gr.pair];
-    const Mat3 R = gripperRotation(gr.pose.axis, gr.pose.roll);
+    const Mat3 R = gripperRotation(gr.pose);
     grasps.push_back(Json{{"rank", gr.rank},
                           {"faces", {p.fi, p.fj}},
                           {"set", pairSetName(p.set)},
@@ -149,7 +150,7 @@ std::string planCsv(const PlanReportInput& in) {
   // Point, axis and approach in the file frame, like the pose.
   for (const Grasp& g : in.result.grasps) {
     const PairResult& p = in.result.pairs[g.pair];
-    const Mat3 R = in.model.frame.rotation.transpose() * gripperRotation(g.pose.axis, g.pose.roll);
+    const Mat3 R = in.model.frame.rotation.transpose() * gripperRotation(g.pose);
     const Vec3 c = in.model.frame.toFile(g.pose.center);
     o << g.rank << "," << p.fi << "," << p.fj << "," << pairSetName(p.set) << "," << g.pose.width << "," << c.x() + 0.0
       << "," << c.y() + 0.0 << "," << c.z() + 0.0;

@@ -200,12 +200,14 @@ void Viewer::pollLoad() {
   prebuilt_ = std::move(out->scenes);
   prebuilt_model_ = out->model;
   prebuilt_toggles_ = out->request.scenes.value_or(DisplayToggles{});
+  const std::string precision = precisionWarning(*out->model);
   setModel(std::move(out->model));
   addRecent(settings_, path_);
   error_.clear();
   char b[64];
   std::snprintf(b, sizeof b, " in %.1f s", out->seconds);
   message_ = "opened " + name + b;
+  if (!precision.empty()) message_ += "; note: " + precision;
 }
 
 void Viewer::cancelLoad() {
@@ -368,7 +370,7 @@ void Viewer::rebuildScenes() {
       const CriterionResult& c3 = report_.criteria[2];
       if (!c3.passed && c3.has_offense && c3.offense.part != GripperPart::none) {
         const GripperGeometry geo = gripperGeometry(plan_gripper_, report_.pose.width);
-        const Mat3 R = gripperRotation(report_.pose.axis, report_.pose.roll);
+        const Mat3 R = gripperRotation(report_.pose);
         const int part = int(c3.offense.part);
         const auto planes = boxPlanes(geo.parts[size_t(part)], R, report_.pose.center, model_->diagonal);
         // Palm: its fingertip-side face (+z); finger i: its slot-side face (+x); finger j: −x.

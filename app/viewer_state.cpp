@@ -501,7 +501,7 @@ std::vector<PoseVerdict> rollSweep(const DualModel& m, const PlanResult& result,
 
 std::vector<render::GripperBox> gripperBoxes(const GripperParams& g, const GraspPose& pose) {
   const GripperGeometry geo = gripperGeometry(g, pose.width);
-  const Mat3 R = gripperRotation(pose.axis, pose.roll);
+  const Mat3 R = gripperRotation(pose);
   auto box = [&](render::GripperBox::Part part, const dg::GripperBox& b) {
     render::GripperBox out;
     out.part = part;

@@ -6,6 +6,7 @@
 #include <future>
 #include <limits>
 #include <numeric>
+#include <cstdio>
 
 #include "core/error.h"
 #include "core/parallel.h"
@@ -119,6 +120,20 @@ bool insideConvexPolygon(const std::vector<Vec3>& poly, const Vec3& n, const Vec
 }
 
 
+// Roll 0 for a vertical grasp axis (DualModel::level_reference): from the resting facet's
+// centroid towards its boundary point of lowest index, horizontal. Point indices follow the
+// file, so this direction turns with the part under any rigid motion of the input.
+Vec3 levelReference(const HullFacet& rest) {
+  if (rest.polygon.size() < 3 || rest.polygon_ids.size() != rest.polygon.size()) return Vec3(0, 0, -1);
+  const size_t lowest = size_t(std::min_element(rest.polygon_ids.begin(), rest.polygon_ids.end()) - rest.polygon_ids.begin());
+  Vec3 c = Vec3::Zero();
+  for (const Vec3& p : rest.polygon) c += p;
+  c /= double(rest.polygon.size());
+  Vec3 d = rest.polygon[lowest] - c;
+  d.y() = 0;  // the facet lies in the table plane, y = const in the model frame
+  return d.norm() > 0 ? Vec3(d.normalized()) : Vec3(0, 0, -1);
+}
+
 double minPlaneClearance(const std::vector<PlaneFit>& planes, const Vec3& p) {
   double m = std::numeric_limits<double>::infinity();
   for (const PlaneFit& f : planes) m = std::min(m, std::abs(f.normal.dot(p) - f.offset));
@@ -126,6 +141,31 @@ double minPlaneClearance(const std::vector<PlaneFit>& planes, const Vec3& p) {
 }
 
 }  // namespace
+
+std::string precisionWarning(const DualModel& m) {
+  const PrecisionMultiples k;
+  const double q = m.precision.quantization, e = m.precision.positionError();
+  const bool small_features = q > 0 && m.feature_size < k.features * q;
+  const bool close_decisions = e > 0 && m.decision_margin < k.decisions * e;
+  if (small_features || close_decisions) {
+    char buf[480];
+    if (small_features)
+      std::snprintf(buf, sizeof buf,
+                    "the file is too coarse for the part's size: its %s coordinates resolve %.2g (file units) "
+                    "here, and its shortest edge is %.2g, less than %g times that; faces may split or merge "
+                    "differently in a finer file",
+                    m.precision.encoding.c_str(), q, m.feature_size, k.features);
+    else
+      std::snprintf(buf, sizeof buf,
+                    "the file is too coarse for the part's size: its %s coordinates resolve %.2g (file units) "
+                    "here, and a coplanar merge cleared its threshold by only %.2g; faces may split or merge "
+                    "differently in a finer file",
+                    m.precision.encoding.c_str(), q, m.decision_margin);
+    return buf;
+  }
+  return precisionNote(m.requested_tolerances, m.tolerances, m.precision, m.diagonal,
+                       0.5 * (m.bbox_min + m.bbox_max));
+}
 
 std::string faceName(int index) {
   std::string s;
@@ -161,10 +201,9 @@ std::vector<int> DualModel::faceVertices(int f) const {
 }
 
 DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) {
-  const Tolerances& tol = options.tolerances;
-  const TriangleMesh& fm = loaded.mesh;  // file frame
-  const int nt = int(fm.triangles.size());
-  const int nv = int(fm.positions.size());
+  const TriangleMesh& file_mesh = loaded.mesh;  // file frame
+  const int nt = int(file_mesh.triangles.size());
+  const int nv = int(file_mesh.positions.size());
   if (nt < 4) throw Error(loaded.source, "too few triangles for a solid");
 
   DualModel model;
@@ -172,17 +211,41 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
   model.bodies = int(loaded.bodies.size());
   model.body = loaded.body;
   model.body_info = loaded.bodies;
-  model.tolerances = tol;
   model.degenerate_triangles = loaded.degenerate_triangles;
-  model.diagonal = boundingDiagonal(fm.positions);
+  model.precision = file_mesh.precision;
+  model.bbox_min = model.bbox_max = file_mesh.positions.empty() ? Vec3::Zero() : file_mesh.positions[0];
+  for (const Vec3& p : file_mesh.positions) {
+    model.bbox_min = model.bbox_min.cwiseMin(p);
+    model.bbox_max = model.bbox_max.cwiseMax(p);
+  }
+  {
+    Vec3 mean = Vec3::Zero();
+    for (const Vec3& p : file_mesh.positions) mean += p;
+    mean /= double(std::max<size_t>(1, file_mesh.positions.size()));
+    double r2 = 0;
+    for (const Vec3& p : file_mesh.positions) r2 = std::max(r2, (p - mean).squaredNorm());
+    model.diagonal = 2 * std::sqrt(r2);
+  }
   const double diag = model.diagonal;
+  model.requested_tolerances = options.tolerances;
+  model.tolerances = effectiveTolerances(options.tolerances, diag, model.precision);
+  const Tolerances& tol = model.tolerances;
+
+  // Everything below works in a frame centred on the part (the file frame moved by `centre`),
+  // so that no difference of two far-off coordinates adds rounding to what the file carries.
+  const Vec3 centre = 0.5 * (model.bbox_min + model.bbox_max);
+  TriangleMesh centred;
+  centred.triangles = file_mesh.triangles;
+  centred.positions.resize(file_mesh.positions.size());
+  for (size_t v = 0; v < centred.positions.size(); ++v) centred.positions[v] = file_mesh.positions[v] - centre;
+  const TriangleMesh& fm = centred;
 
   // The hull needs only the vertices: from 2 000 of them qhull runs beside steps 1–3 (its own
   // qhT, so reentrant); an exception reaches get() below. Smaller ones build it in place: a
   // first thread in a process (stack, malloc arena) costs about as much as qhull's ~1 ms there.
   // A surface with no reflex edge between its triangles may be convex: its hull then comes from
   // its own faces (decided after step 3), and qhull runs only when that fails.
-  const HullOptions hopt{tol.coplanar_angle, tol.coplanar_offset};
+  const HullOptions hopt{tol.coplanar_angle, tol.coplanar_offset};  // the raised offset
   const HalfEdges he = buildHalfEdges(fm);
   const bool maybe_convex = noReflexEdge(fm, he, tol.coplanar_offset * diag);
   constexpr int kParallelHullVertices = 2000;
@@ -201,24 +264,36 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
     tri_n[t] = tri_area[t] > 0 ? Vec3(c.normalized()) : Vec3::Zero();
   }
   // Seeds in decreasing area: a large triangle's normal is the most reliable plane estimate.
+  // Areas equal up to rounding (a grid-meshed face, a tessellated cylinder's strips) must tie,
+  // so they are compared on a grid of 2^-20 of the largest area and ties go to the file order:
+  // otherwise a rigid motion of the input would choose other seeds.
   std::vector<int> order(nt);
   {
-    // (−area, index) pairs: the stable order of decreasing area, sorted without indirection.
+    const double max_area = nt > 0 ? *std::max_element(tri_area.begin(), tri_area.end()) : 0.0;
+    const double quantum = max_area > 0 ? std::ldexp(max_area, -20) : 1.0;
     std::vector<std::pair<double, int>> by_area(static_cast<size_t>(nt));
-    for (int t = 0; t < nt; ++t) by_area[size_t(t)] = {-tri_area[size_t(t)], t};
+    for (int t = 0; t < nt; ++t) by_area[size_t(t)] = {-std::floor(tri_area[size_t(t)] / quantum), t};
     std::sort(by_area.begin(), by_area.end());
     for (int t = 0; t < nt; ++t) order[size_t(t)] = by_area[size_t(t)].second;
   }
   const double cos_tol = std::cos(tol.coplanar_angle);
   const double off_tol = tol.coplanar_offset * diag;
+  const double position_error = model.precision.positionError();
   std::vector<int> region(nt, -1);
   int nregions = 0;
   std::vector<int> stack;
+  double margin = std::numeric_limits<double>::infinity();  // see DualModel::feature_size
   for (int seed : order) {
     if (region[seed] >= 0) continue;
     const int r = nregions++;
-    const Vec3 n0 = tri_n[seed];
-    const double d0 = n0.dot(fm.positions[fm.triangles[seed][0]]);
+    // The region's plane is refitted as it grows (area-weighted normal through the area-weighted
+    // centroid): a small seed's normal carries its rounding across the whole face otherwise.
+    Vec3 sum_n = tri_area[seed] * tri_n[seed];
+    Vec3 sum_c = tri_area[seed] * (fm.positions[fm.triangles[seed][0]] + fm.positions[fm.triangles[seed][1]] +
+                                   fm.positions[fm.triangles[seed][2]]) / 3.0;
+    double sum_a = tri_area[seed];
+    Vec3 n0 = tri_n[seed];
+    double d0 = n0.dot(sum_c / sum_a);
     region[seed] = r;
     stack.assign(1, seed);
     while (!stack.empty()) {
@@ -228,19 +303,35 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
         int u = he.twin[3 * t + k] / 3;
         if (region[u] >= 0) continue;
         const auto& U = fm.triangles[u];
-        bool on_plane = true;
-        for (int j = 0; j < 3 && on_plane; ++j)
-          on_plane = std::abs(n0.dot(fm.positions[U[j]]) - d0) <= off_tol;
-        if (!on_plane) continue;
-        // A sliver's own normal is noise; its vertices on the plane decide.
+        double far = 0;
+        for (int j = 0; j < 3; ++j) far = std::max(far, std::abs(n0.dot(fm.positions[U[j]]) - d0));
         const double longest = std::max({(fm.positions[U[0]] - fm.positions[U[1]]).norm(),
                                          (fm.positions[U[1]] - fm.positions[U[2]]).norm(),
                                          (fm.positions[U[2]] - fm.positions[U[0]]).norm()});
-        const bool sliver = tri_area[u] < 1e-3 * longest * longest;
-        const double c = tri_n[u].dot(n0);
-        if (c > cos_tol || (sliver && c > 0)) {
+        const double height = longest > 0 ? 2 * tri_area[u] / longest : 0.0;  // the smallest
+        // A triangle's normal is uncertain by about 2e/height from its vertices' rounding; a
+        // sliver's own normal is noise, so its vertices on the plane decide.
+        const double noise = height > 0 ? 2 * position_error / height : 1.0;
+        const bool sliver = tri_area[u] < 1e-3 * longest * longest || noise >= tol.coplanar_angle;
+        const double c = std::clamp(tri_n[u].dot(n0), -1.0, 1.0);
+        const double angle = std::acos(c);
+        const double angle_tol = tol.coplanar_angle + noise;
+        const bool on_plane = far <= off_tol;
+        const bool aligned = angle < angle_tol || (sliver && c > 0);
+        // How far a vertex would move to turn this decision (angle margins as a height's tilt).
+        const double m_off = std::abs(off_tol - far);
+        const double m_ang = sliver ? std::numeric_limits<double>::infinity() : height * std::abs(angle - angle_tol);
+        if (on_plane && aligned) {
+          margin = std::min(margin, std::min(m_off, m_ang));
           region[u] = r;
           stack.push_back(u);
+          sum_n += tri_area[u] * tri_n[u];
+          sum_c += tri_area[u] * (fm.positions[U[0]] + fm.positions[U[1]] + fm.positions[U[2]]) / 3.0;
+          sum_a += tri_area[u];
+          if (sum_n.norm() > 0) n0 = sum_n.normalized();
+          d0 = n0.dot(sum_c / sum_a);
+        } else {
+          margin = std::min(margin, std::max(on_plane ? 0.0 : m_off, aligned ? 0.0 : m_ang));
         }
       }
     }
@@ -433,12 +524,15 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
   const double clearance = tol.plane_clearance * diag;
   Vec3 origin = centroid;
   if (options.origin_in_file) {
-    origin = *options.origin_in_file;
+    origin = *options.origin_in_file - centre;
     if (!origin.allFinite()) throw Error(loaded.source, "origin is not finite");
     double c = minPlaneClearance(plane, origin);
-    if (c < clearance)
-      throw Error(loaded.source, "a face plane passes within " + std::to_string(c) +
-                                     " of the chosen origin (needs " + std::to_string(clearance) + ")");
+    if (c < clearance) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "a face plane passes within %.3g file units of the chosen origin (needs %.3g)",
+                    c, clearance);
+      throw Error(loaded.source, buf);
+    }
   } else if (minPlaneClearance(plane, centroid) < clearance) {
     // Search outward on a fixed set of directions for the nearest point that keeps every plane
     // clear and stays inside the hull (§7.2: planes through the origin have no dual point).
@@ -457,8 +551,17 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
           break;
         }
       }
-    if (!found)
+    if (!found) {
+      if (tol.plane_clearance > options.tolerances.plane_clearance) {
+        char buf[300];
+        std::snprintf(buf, sizeof buf,
+                      "too coarse for the part's size: no origin near the centroid keeps every face plane "
+                      "clear by %.2g, the distance its %s coordinates resolve (%.2g)",
+                      clearance, model.precision.encoding.c_str(), model.precision.quantization);
+        throw Error(loaded.source, buf);
+      }
       throw Error(loaded.source, "no origin near the centroid keeps every face plane clear");
+    }
   }
   model.frame.centroid_in_file = centroid;
   model.frame.origin_in_file = origin;
@@ -525,20 +628,29 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
     for (size_t i = 0; i < hull_file.size(); ++i)
       for (int f : hull_file[i].faces)
         if (f == options.rest_face) rest = int(i);
-    if (rest < 0)
+    if (rest < 0) {
+      std::string hint;
+      if (tolerancesRaised(options.tolerances, tol)) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf, " (its %s coordinates resolve only %.2g here: the file may be too coarse "
+                      "for the part's size)", model.precision.encoding.c_str(), model.precision.quantization);
+        hint = buf;
+      }
       throw Error(loaded.source, "face " + std::to_string(options.rest_face) +
-                                     " is not on the convex hull, so the object cannot rest on it");
+                                     " is not on the convex hull, so the object cannot rest on it" + hint);
+    }
   } else {
     double best = std::numeric_limits<double>::infinity();
     for (size_t i = 0; i < hull_file.size(); ++i) {
       const HullFacet& h = hull_file[i];
       double height = h.offset - h.normal.dot(centroid);
       Vec3 foot = centroid + height * h.normal;
-      if (!insideConvexPolygon(h.polygon, h.normal, foot, 1e-9 * diag)) continue;
+      if (!insideConvexPolygon(h.polygon, h.normal, foot, off_tol)) continue;
       // Equal heights (a box on any of two opposite faces): keep the file's own "down", the
       // facet whose normal is nearest −y, so a part drawn y-up rests on its bottom.
-      const bool lower = height < best - 1e-6 * diag;
-      const bool tie = !lower && height <= best + 1e-6 * diag;
+      // (Heights equal within the offset tolerance tie: it covers the input's rounding.)
+      const bool lower = height < best - off_tol;
+      const bool tie = !lower && height <= best + off_tol;
       if (lower || (tie && -h.normal.y() > -hull_file[rest].normal.y() + 1e-9)) {
         best = std::min(best, height);
         rest = int(i);
@@ -557,6 +669,14 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
 
   // ---- 6. Model frame: +y = −(rest normal); x = the file's x projected onto the table plane
   // (file z if x is vertical), so a part drawn y-up keeps its axes.
+  // The resting face's own fitted plane when there is one, so that its dual point lies on the
+  // −v axis exactly (the hull facet is fitted to all of the facet's points, a slightly other
+  // plane); the table plane is then that face's plane.
+  const int rest_face = hull_file[rest].face;
+  if (rest_face >= 0) {
+    hull_file[rest].normal = plane[rest_face].normal;
+    hull_file[rest].offset = plane[rest_face].offset;
+  }
   const Vec3 y = -hull_file[rest].normal;
   Vec3 x = Vec3::UnitX() - y * y.x();
   if (x.norm() < 1e-6) x = Vec3::UnitZ() - y * y.z();
@@ -676,7 +796,25 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
     for (int f : h.faces) model.faces[f].on_hull = true;
   model.rest_hull_facet = rest;
   model.rest_face = model.hull[rest].face;
+  if (model.rest_face >= 0) {
+    // R · n_rest = −e_y up to rounding; the rest face lies in the table plane by definition.
+    Face& F = model.faces[size_t(model.rest_face)];
+    F.normal = Vec3(0, -1, 0);
+    F.dual = dualPoint(F.normal, F.offset);
+    model.hull[rest].normal = F.normal;
+    model.hull[rest].offset = F.offset;
+    model.hull[rest].dual = F.dual;
+  }
   model.table_dual = model.hull[rest].dual;
+  model.level_reference = levelReference(model.hull[rest]);
+  model.decision_margin = std::min(margin, diag);  // no decision at all: nothing to turn
+  model.feature_size = diag;
+  for (const Edge& e : model.edges)
+    model.feature_size = std::min(
+        model.feature_size, (model.vertices[size_t(e.vertices[0])].position - model.vertices[size_t(e.vertices[1])].position).norm());
+  // Back to the file frame: the centred frame was the file frame moved by `centre`.
+  model.frame.origin_in_file += centre;
+  model.frame.centroid_in_file += centre;
   return model;
 }
 

@@ -12,6 +12,7 @@
 #include "core/dual_space.h"
 #include "core/hull.h"
 #include "core/mesh.h"
+#include "core/precision.h"
 #include "core/tolerances.h"
 
 namespace dg {
@@ -70,8 +71,26 @@ struct DualModel {
   std::string source;
   int bodies = 1, body = 0;
   std::vector<BodyInfo> body_info;
+  // The tolerances in force: those asked for, each length raised where the input's precision
+  // would undercut it (core/precision.h). Everything downstream reads these.
   Tolerances tolerances;
-  double diagonal = 0;           // bounding-box diagonal, file units
+  Tolerances requested_tolerances;  // as given in ModelOptions
+  InputPrecision precision;         // of the file's coordinates (file units)
+  Vec3 bbox_min = Vec3::Zero(), bbox_max = Vec3::Zero();  // the body's box, file frame
+  // The part's size, the scale of every relative tolerance (file units): twice the largest
+  // distance of a vertex from the vertices' mean — a box's diagonal for a box, and unlike the
+  // axis-aligned box's diagonal the same however the part is turned in its file.
+  double diagonal = 0;
+  // The smallest feature of the part, file units: its shortest model edge.
+  double feature_size = 0;
+  // The narrowest margin by which a coplanar-merge decision cleared its threshold, file units:
+  // how far a vertex would have to move to turn it (an angle's margin as the triangle's height
+  // times the angle). Rounding of the input well below it cannot change the faces.
+  double decision_margin = 0;
+  // Roll 0's approach for a vertical grasp axis (model frame, horizontal, unit): from the centre
+  // of the resting facet towards its vertex of lowest point index, so it moves with the part
+  // (the model frame's x follows the file's axes and would not).
+  Vec3 level_reference = Vec3(0, 0, -1);
   ModelFrame frame;
   TriangleMesh mesh;             // the body in the model frame (rendering, oracles)
   std::vector<int> triangle_face;  // face id of each mesh triangle
@@ -96,6 +115,12 @@ struct DualModel {
   // Vertex ids of face f's loops flattened (outer first).
   std::vector<int> faceVertices(int f) const;
 };
+
+// One line for a user when the input's precision limits this model (empty when it does not):
+// tolerances raised for a part far from its file origin, or a file too coarse for the part's
+// features (feature_size below PrecisionMultiples::features × the quantization, or a merge
+// decision within PrecisionMultiples::decisions × the position error of its threshold).
+std::string precisionWarning(const DualModel& model);
 
 // Builds the model from a prepared mesh (file frame). Throws dg::Error on a bad rest face.
 DualModel buildDualModel(const LoadedMesh& mesh, const ModelOptions& options = {});

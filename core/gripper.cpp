@@ -138,15 +138,17 @@ std::string describeGripper(const GripperParams& g) {
   return s;
 }
 
-Mat3 gripperRotation(const Vec3& axis, double roll) {
+Mat3 gripperRotation(const Vec3& axis, double roll, const Vec3& level_reference) {
   const Vec3 x = axis.normalized();
   // Roll 0: approach from above, the direction nearest to −y (DESIGN.md, model +y is up).
   Vec3 ref(0, -1, 0);
   Vec3 z0 = ref - ref.dot(x) * x;
-  if (z0.norm() < 1e-6) {
-    // Vertical grasp axis: every approach is horizontal; use −z as the reference.
-    ref = Vec3(0, 0, -1);
+  if (z0.norm() < std::sin(kVerticalAxis)) {
+    // Vertical grasp axis: every approach is horizontal; the model's own level reference.
+    ref = level_reference;
     z0 = ref - ref.dot(x) * x;
+    for (const Vec3& fallback : {Vec3(0, 0, -1), Vec3(-1, 0, 0)})
+      if (z0.norm() < 1e-6) z0 = fallback - fallback.dot(x) * x;  // a reference along x itself
   }
   z0.normalize();
   const Vec3 z = std::cos(roll) * z0 + std::sin(roll) * x.cross(z0);
@@ -160,7 +162,7 @@ Mat3 gripperRotation(const Vec3& axis, double roll) {
 
 Mat4 gripperToModel(const GraspPose& pose) {
   Mat4 T = Mat4::Identity();
-  T.topLeftCorner<3, 3>() = gripperRotation(pose.axis, pose.roll);
+  T.topLeftCorner<3, 3>() = gripperRotation(pose);
   T.topRightCorner<3, 1>() = pose.center;
   return T;
 }
@@ -225,7 +227,7 @@ std::array<GripperPlane, 6> boxPlanes(const GripperBox& box, const Mat3& R, cons
 
 GripperDualModel dualizeGripper(const GripperParams& g, const GraspPose& pose, double diagonal) {
   const GripperGeometry G = gripperGeometry(g, pose.width);
-  const Mat3 R = gripperRotation(pose.axis, pose.roll);
+  const Mat3 R = gripperRotation(pose);
   GripperDualModel D;
   D.outside = boxPlanes(G.outside, R, pose.center, diagonal);
   D.inside = boxPlanes(G.inside, R, pose.center, diagonal);

@@ -77,13 +77,24 @@ struct GraspPose {
   Vec3 axis = Vec3::UnitX();
   double roll = 0;
   double width = 0;
+  // Roll 0's approach when the axis is vertical (model frame, horizontal unit vector): the
+  // model's DualModel::level_reference, so that roll angles move with the part.
+  Vec3 level_reference = Vec3(0, 0, -1);
+  // Angle between face j's plane and the pad at +x (radians): up to the parallel tolerance of
+  // criterion 1; the contact allowance on finger j's pad face covers it (core/validity.cpp).
+  double tilt = 0;
 };
 
 // Rotation gripper frame → model frame, columns (x, y, z). Roll 0 is the approach nearest to
 // −y (from above, y being the model's up axis): z0 = normalized(−e_y projected ⊥ x). When the
-// axis is vertical within 1e-6 (the projection vanishes) the reference is −e_z instead. Roll θ
+// axis is within kVerticalAxis of vertical, where that projection is too short to give a
+// direction that the input's rounding cannot turn, z0 is `level_reference` projected ⊥ x. Roll θ
 // turns z about x counter-clockwise (right-handed about +x): z = cos θ z0 + sin θ (x × z0).
-Mat3 gripperRotation(const Vec3& axis, double roll);
+inline constexpr double kVerticalAxis = 1e-3;  // radians: 10× the default parallel tolerance
+Mat3 gripperRotation(const Vec3& axis, double roll, const Vec3& level_reference);
+inline Mat3 gripperRotation(const GraspPose& pose) {
+  return gripperRotation(pose.axis, pose.roll, pose.level_reference);
+}
 
 // Homogeneous 4×4 transform gripper frame → model frame.
 Mat4 gripperToModel(const GraspPose& pose);

@@ -18,6 +18,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/mesh_readers.h"
 
 namespace dg {
 namespace {
@@ -39,36 +40,6 @@ std::string fmt(double v) {
 
 std::string fmtPoint(const Vec3& p) {
   return "(" + fmt(p.x()) + ", " + fmt(p.y()) + ", " + fmt(p.z()) + ")";
-}
-
-std::string readAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path, "cannot open the file for reading");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// The Hart polyhedra start (after '#' comments) with "V F E" and no OFF keyword, which assimp
-// refuses. Returns the text with the keyword put in front and comment lines removed, or an empty
-// string when the file needs no help.
-std::string offWithKeyword(const std::string& text) {
-  std::istringstream in(text);
-  std::string line, out = "OFF\n";
-  bool header_seen = false;
-  while (std::getline(in, line)) {
-    const auto first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#') continue;
-    if (!header_seen) {
-      header_seen = true;
-      std::istringstream fields(line.substr(first));
-      long v = -1, f = -1;
-      if (!(fields >> v >> f) || v < 0 || f < 0) return {};  // has a keyword (or is garbage)
-    }
-    out += line;
-    out += '\n';
-  }
-  return header_seen ? out : std::string{};
 }
 
 // assimp's messages repeat the path and end in odd punctuation; our Error already names the file.
@@ -269,18 +240,19 @@ TriangleMesh importMesh(const std::string& path) {
     throw Error(path, "unknown extension '" + ext + "' (supported: " + list + ")");
   }
 
+  if (readsNatively(bare)) {
+    TriangleMesh out = readMeshNative(path, bare);
+    if (out.triangles.empty()) throw Error(path, "the file holds no triangles");
+    return out;
+  }
+
   Assimp::Importer importer;
-  // Normals would keep STL corners apart (one normal per face), blocking the join.
+  // Normals would keep corners apart (one normal per face), blocking the join.
   const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                          aiProcess_DropNormals | aiProcess_ValidateDataStructure;
   const aiScene* scene = nullptr;
   try {
-    std::string off;
-    if (bare == "off") off = offWithKeyword(readAll(path));
-    if (!off.empty())
-      scene = importer.ReadFileFromMemory(off.data(), off.size(), flags, "off");
-    else
-      scene = importer.ReadFile(path, flags);
+    scene = importer.ReadFile(path, flags);
   } catch (const Error&) {
     throw;
   } catch (const std::exception& e) {
@@ -298,6 +270,11 @@ TriangleMesh importMesh(const std::string& path) {
   for (unsigned i = 0; i < scene->mNumMeshes; ++i)
     if (!used[i] && scene->mMeshes[i]) appendMesh(*scene->mMeshes[i], aiMatrix4x4(), out);
 
+  // assimp holds coordinates in float32 and applies node transforms in float32: a unit of
+  // rounding for the storage and one for the transform.
+  out.precision.encoding = "float32";
+  out.precision.max_abs = maxAbsCoordinate(out.positions);
+  out.precision.quantization = 2 * float32Quantization(out.precision.max_abs);
   checkFinite(out.positions, path);
   if (out.triangles.empty()) throw Error(path, "the file holds no triangles");
   return out;
@@ -307,6 +284,7 @@ LoadedMesh prepareMesh(const TriangleMesh& raw, const std::string& source,
                        const LoadOptions& options) {
   LoadedMesh result;
   result.source = source;
+  result.mesh.precision = raw.precision;
   result.raw_vertices = static_cast<int>(raw.positions.size());
   checkFinite(raw.positions, source);
   if (raw.positions.size() >= static_cast<std::size_t>(std::numeric_limits<int>::max() / 4) ||
@@ -323,10 +301,12 @@ LoadedMesh prepareMesh(const TriangleMesh& raw, const std::string& source,
 
   const double diag = boundingDiagonal(raw.positions);
   if (!(diag > 0)) throw Error(source, "all vertices coincide (zero bounding box)");
+  checkResolvable(raw.precision, diag, source);
 
-  // 1. Weld.
+  // 1. Weld, never finer than two roundings of one point (core/precision.h).
   std::vector<Vec3> pos;
-  const std::vector<int> weldMap = weldVertices(raw.positions, options.weld * diag, diag, pos);
+  const double weld = effectiveTolerances(Tolerances{.weld = options.weld}, diag, raw.precision).weld;
+  const std::vector<int> weldMap = weldVertices(raw.positions, weld * diag, diag, pos);
 
   // 2. Remap triangles, skipping degenerate ones.
   const double minArea2 = 2.0 * options.degenerate_area * diag * diag;  // |cross| = 2·area

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/dual_space.h"
+#include "core/precision.h"
 #include "core/tolerances.h"
 
 namespace dg {
@@ -13,6 +14,7 @@ namespace dg {
 struct TriangleMesh {
   std::vector<Vec3> positions;
   std::vector<std::array<int, 3>> triangles;  // counter-clockwise seen from outside once prepared
+  InputPrecision precision;  // how finely the source resolved the positions (file units)
 };
 
 // One closed body found in a file.
@@ -40,10 +42,11 @@ struct LoadedMesh {
   int split_vertices = 0;        // pinched vertices (several triangle fans) split, one per fan
 };
 
-// Reads a file with assimp (OBJ, STL ascii/binary, PLY, OFF — also the keyword-less "V F E"
-// header — glTF 2 / glb) into one triangle soup, positions in file units. Throws dg::Error
-// naming the file for a missing file, a directory, an unknown format, an empty or unreadable
-// file, and non-finite coordinates.
+// Reads a file into one triangle soup, positions in file units, with the file's precision:
+// OBJ, OFF (also the keyword-less "V F E" header), PLY and STL (ascii/binary) in double
+// precision by core/mesh_readers.h, glTF 2 / glb with assimp (single precision). Throws
+// dg::Error naming the file for a missing file, a directory, an unknown format, an empty or
+// unreadable file, and non-finite coordinates.
 TriangleMesh importMesh(const std::string& path);
 
 // Welds, drops degenerate triangles, splits into connected bodies, refuses what is not a closed

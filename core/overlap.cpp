@@ -22,6 +22,11 @@ BgPolygon facePolygon(const DualModel& m, int f, const OverlapPolygon& op, const
     std::vector<BgPoint> ring;
     for (int v : F.loops[l]) {
       Vec2 p = op.to2d(projectOntoPlane(m.vertices[v].position, dual_i));
+      // On a grid of 1/16 of the contact tolerance: Boost.Geometry's answer for touching or
+      // collinear edges turns on the last bits, which a rigid motion of the input changes; on
+      // the grid the same part gives the same coordinates wherever it sits.
+      const double g = op.grid;
+      if (g > 0) p = Vec2(std::round(p.x() / g) * g, std::round(p.y() / g) * g);
       ring.push_back(BgPoint(p.x(), p.y()));
     }
     ring.push_back(ring.front());
@@ -148,8 +153,16 @@ OverlapPolygon overlapPolygon(const DualModel& m, int fi, int fj) {
   const Face& Fi = m.faces[fi];
   op.normal = Fi.normal;
   op.origin = Fi.offset * Fi.normal;  // the foot of the perpendicular from the origin
-  op.u = (std::abs(Fi.normal.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).cross(Fi.normal).normalized();
+  // u along face i's first loop edge: a direction of the part, not of the model frame.
+  {
+    const auto& l0 = Fi.loops.empty() ? std::vector<int>{} : Fi.loops[0];
+    Vec3 e = l0.size() >= 2 ? Vec3(m.vertices[size_t(l0[1])].position - m.vertices[size_t(l0[0])].position) : Vec3::Zero();
+    e -= e.dot(Fi.normal) * Fi.normal;
+    op.u = e.norm() > 0 ? Vec3(e.normalized())
+                        : Vec3((std::abs(Fi.normal.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).cross(Fi.normal).normalized());
+  }
   op.v = Fi.normal.cross(op.u);
+  op.grid = m.tolerances.on_plane * m.diagonal / 16;
   BgPolygon pi = facePolygon(m, fi, op, Fi.dual);
   BgPolygon pj = facePolygon(m, fj, op, Fi.dual);
   BgMulti out;
@@ -159,6 +172,10 @@ OverlapPolygon overlapPolygon(const DualModel& m, int fi, int fj) {
   for (const BgPolygon& poly : out) {
     double a = bg::area(poly);  // positive for Boost's clockwise outer rings
     if (std::abs(a) <= min_area) continue;
+    // A sliver no wider than the contact tolerance is two edges that touch, not an overlap: its
+    // area is the input's rounding times its length, so only its width can decide it the same
+    // way wherever the part sits in its file.
+    if (2 * std::abs(a) <= tol * bg::perimeter(poly)) continue;
     PlanePolygon piece;
     piece.loops.push_back(cleanLoop(ringToLoop(poly.outer(), true), tol));
     if (piece.loops[0].size() < 3) continue;
@@ -174,7 +191,7 @@ OverlapPolygon overlapPolygon(const DualModel& m, int fi, int fj) {
   // grasp points taken from them — follow the model, not the frame.
   const Vec2 r0 = op.to2d(m.vertices[Fi.loops[0][0]].position);
   const Vec2 r1 = op.to2d(m.vertices[Fi.loops[0][1 % Fi.loops[0].size()]].position);
-  const double tie = 1e-9 * m.diagonal;
+  const double tie = tol;  // distances equal up to the input's rounding tie
   for (PlanePolygon& piece : op.pieces)
     for (auto& loop : piece.loops) {
       size_t best = 0;

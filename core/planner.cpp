@@ -94,15 +94,32 @@ PlanResult plan(const DualModel& m, const GripperParams& gripper, const PlannerO
   }
   res.counts.rejected[Reason::not_parallel] = res.counts.candidate_pairs - examined_parallel;
   // FPO_ch, then FPO_d − FPO_ch, then FPO_s (§7.1.2), each by (7.1.10), ties by face ids.
-  // Keys equal up to rounding (symmetric parts) must tie, so they are compared on a grid of
-  // 1e-9 × the diagonal: otherwise a rigid motion of the input could reorder them.
-  const double quantum = 1e-9 * m.diagonal;
-  auto qkey = [&](const PairResult& p) { return std::llround(p.rank_key / quantum); };
-  std::sort(res.pairs.begin(), res.pairs.end(), [&](const PairResult& x, const PairResult& y) {
+  // Keys equal up to rounding (symmetric parts) must tie, or a rigid motion of the input could
+  // reorder them: sorted keys closer than the contact tolerance (which covers the input's
+  // rounding, core/precision.h) form one group, and a group is ordered by face ids. Gaps, not a
+  // fixed grid, so no grid line can split two equal keys.
+  std::sort(res.pairs.begin(), res.pairs.end(), [](const PairResult& x, const PairResult& y) {
     if (x.set != y.set) return int(x.set) < int(y.set);
-    if (qkey(x) != qkey(y)) return qkey(x) < qkey(y);
+    if (x.rank_key != y.rank_key) return x.rank_key < y.rank_key;
     return std::make_pair(x.fi, x.fj) < std::make_pair(y.fi, y.fj);
   });
+  {
+    const double tie = m.tolerances.on_plane * m.diagonal;
+    std::vector<int> group(res.pairs.size(), 0);
+    for (size_t k = 1; k < res.pairs.size(); ++k)
+      group[k] = group[k - 1] + (res.pairs[k].set != res.pairs[k - 1].set ||
+                                 res.pairs[k].rank_key - res.pairs[k - 1].rank_key > tie);
+    std::vector<size_t> idx(res.pairs.size());
+    for (size_t k = 0; k < idx.size(); ++k) idx[k] = k;
+    std::sort(idx.begin(), idx.end(), [&](size_t a, size_t b) {
+      if (group[a] != group[b]) return group[a] < group[b];
+      return std::make_pair(res.pairs[a].fi, res.pairs[a].fj) < std::make_pair(res.pairs[b].fi, res.pairs[b].fj);
+    });
+    std::vector<PairResult> sorted;
+    sorted.reserve(idx.size());
+    for (size_t k : idx) sorted.push_back(std::move(res.pairs[k]));
+    res.pairs = std::move(sorted);
+  }
   res.counts.suitable_pairs = static_cast<long long>(res.pairs.size());
   for (const PairResult& p : res.pairs)
     ++(p.set == PairSet::ch ? res.counts.suitable_ch : p.set == PairSet::d ? res.counts.suitable_d : res.counts.suitable_s);

@@ -142,12 +142,18 @@ GraspPose graspPoseFor(const DualModel& model, int fi, int fj, const Vec3& point
   GraspPose p;
   p.axis = -A.normal;
   p.roll = roll;
+  p.level_reference = model.level_reference;
   const Vec3& x = p.axis;
-  // Positions of the two planes along x: face i is n_i·q = d_i with n_i = −x; face j is
-  // n_j·q = d_j with n_j ≈ x.
-  const double ti = -A.offset;
+  // Positions along x where the grasp line through `point` meets the two planes (face i:
+  // n_i·q = d_i with n_i = −x; face j: n_j·q = d_j with n_j ≈ x). Measured at the point, not
+  // at the origin: criterion 1 accepts planes up to the parallel tolerance apart, and a pad
+  // placed with the spacing of (6.1.1) would then miss a slightly tilted face by the tilt times
+  // the point's distance from the origin's line (§5.4 wants the pad in the face's plane).
+  const double xp = x.dot(point);
+  const double ti = xp + (A.offset - A.normal.dot(point)) / A.normal.dot(x);
   const double nx = B.normal.dot(x);
-  const double tj = std::abs(nx) > 0.5 ? B.offset / nx : ti;
+  const double tj = std::abs(nx) > 0.5 ? xp + (B.offset - B.normal.dot(point)) / nx : ti;
+  p.tilt = std::atan2(B.normal.cross(x).norm(), std::abs(nx));
   const double mid = 0.5 * (ti + tj);
   p.center = point + (mid - x.dot(point)) * x;
   p.width = std::max(0.0, tj - ti);
@@ -195,7 +201,7 @@ PoseChecker::PoseChecker(const DualModel& model, const GripperParams& gripper,
   }
 }
 
-std::array<GripperBox, 3> PoseChecker::partBoxes(double width) const {
+std::array<GripperBox, 3> PoseChecker::partBoxes(double width, double tilt) const {
   const GripperGeometry G = gripperGeometry(gripper_, width);
   std::array<GripperBox, 3> b = G.parts;
   for (auto& box : b) {
@@ -204,15 +210,19 @@ std::array<GripperBox, 3> PoseChecker::partBoxes(double width) const {
   }
   // Contact on the pad planes is allowed (§4.2, criterion 3): finger i's inner face is +x,
   // finger j's is −x.
+  // Face j may be tilted against the pad by up to the parallel tolerance (criterion 1): across
+  // the finger's inner face it then rises by the tilt times that face's half-diagonal.
+  const GripperBox& fj = G.parts[2];
+  const double reach = 0.5 * Vec3(0, fj.hi.y() - fj.lo.y(), fj.hi.z() - fj.lo.z()).norm();
   b[1].hi.x() = G.parts[1].hi.x() - pad_eps_;
-  b[2].lo.x() = G.parts[2].lo.x() + pad_eps_;
+  b[2].lo.x() = G.parts[2].lo.x() + pad_eps_ + std::sin(std::clamp(tilt, 0.0, 1.0)) * reach;
   return b;
 }
 
 std::array<double, 2> PoseChecker::padFractions(const GraspPose& pose, int fi, int fj) const {
   checkFace(model_, fi);
   checkFace(model_, fj);
-  const Mat3 R = gripperRotation(pose.axis, pose.roll);
+  const Mat3 R = gripperRotation(pose);
   const Vec3 x = R.col(0), y = R.col(1), z = R.col(2);
   const GripperGeometry G = gripperGeometry(gripper_, pose.width);
   std::array<double, 2> out{0, 0};
@@ -281,7 +291,7 @@ bool PoseChecker::belowTable(const GraspPose& pose, Offense* offense) const {
   const Vec3& t = model_.table_dual;
   const double tn = t.norm();
   if (!(tn > 0) || !std::isfinite(tn)) return false;  // no table recorded
-  const Mat3 R = gripperRotation(pose.axis, pose.roll);
+  const Mat3 R = gripperRotation(pose);
   const GripperGeometry G = gripperGeometry(gripper_, pose.width);
   // §5.5.2: a gripper vertex Q is below the table exactly when the position vector of the
   // table's dual point meets Q's dual plane, Q·t' − 1 > 0 (the table plane never passes
@@ -363,8 +373,8 @@ bool PoseChecker::partInterferes(int part, const GripperBox& box, const Mat3& R,
 }
 
 bool PoseChecker::interferes(const GraspPose& pose, Offense* offense) const {
-  const Mat3 R = gripperRotation(pose.axis, pose.roll);
-  const auto boxes = partBoxes(pose.width);
+  const Mat3 R = gripperRotation(pose);
+  const auto boxes = partBoxes(pose.width, pose.tilt);
   for (int p = 0; p < 3; ++p)
     if (partInterferes(p, boxes[p], R, pose.center, offense)) return true;
   return false;

@@ -117,7 +117,7 @@ public:
   // shrunk by the contact tolerance — tolerances.on_plane × diagonal on every face, and on the
   // pad planes max(on_plane, coplanar_offset) × diagonal, since merged faces are planar only
   // to coplanar_offset.
-  std::array<GripperBox, 3> partBoxes(double width) const;
+  std::array<GripperBox, 3> partBoxes(double width, double tilt = 0) const;
 
   const GripperParams& gripper() const { return gripper_; }
   const InterferenceChecker& tree() const { return tree_; }

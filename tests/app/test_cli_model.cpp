@@ -4,7 +4,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cmath>
+
 #include "cli_runner.h"
+#include "core/mesh.h"
 
 using namespace dg::test;
 using nlohmann::json;
@@ -103,4 +107,48 @@ TEST(Cli, BadInputIsRefusedCleanly) {
   RunResult r = runDualgrasp("model " + kAssets + "cube.obj --json /nonexistent-dir/x.json");
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.err.find("/nonexistent-dir/x.json"), std::string::npos);
+}
+
+// A part 1 000 diagonals from its file origin in float32: the model and plan documents carry the
+// input's precision and the raised tolerances, and both commands say so in one stderr line.
+TEST(Cli, FarPartReportsItsPrecision) {
+  TempDir dir;
+  // The L-block asset moved to x = 64 000 mm (its diagonal is 64 mm), written as float32 STL.
+  dg::LoadedMesh l = dg::loadMesh(kAssets + "l-block.obj");
+  for (dg::Vec3& p : l.mesh.positions) p += dg::Vec3(64000, -3000, 1000);
+  const std::string stl = (dir.path / "far.stl").string();
+  dg::writeBinaryStl(l.mesh, stl);
+  const std::string json = (dir.path / "far.json").string();
+  const RunResult r = runDualgrasp("model " + stl + " --json " + json);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("note: " + stl + ": the part sits 1e+03 diagonals from its file origin", 0), 0u) << r.err;
+  EXPECT_NE(r.out.find("precision: float32 coordinates"), std::string::npos) << r.out;
+  const auto j = nlohmann::json::parse(readFile(json));
+  const auto& ip = j.at("input_precision");
+  EXPECT_EQ(ip.at("encoding"), "float32");
+  // float32 at |x| ≈ 64 000 (in [2^15, 2^16)): values 2^-8 apart, half a unit 2^-9.
+  EXPECT_DOUBLE_EQ(ip.at("quantization").get<double>(), std::ldexp(1.0, -9));
+  EXPECT_TRUE(ip.at("tolerances_raised").get<bool>());
+  EXPECT_DOUBLE_EQ(ip.at("requested_tolerances").at("coplanar_offset").get<double>(), 1e-6);
+  const double diag = j.at("diagonal").get<double>();
+  const double e = std::sqrt(3.0) * std::ldexp(1.0, -9);
+  EXPECT_NEAR(j.at("tolerances").at("coplanar_offset").get<double>(), 8 * e / diag, 1e-12);
+  EXPECT_EQ(j.at("faces").size(), 8u);  // the L-block's 8 faces, unsplit
+
+  const std::string plan_json = (dir.path / "plan.json").string();
+  const RunResult p = runDualgrasp("plan " + stl + " --json " + plan_json);
+  ASSERT_EQ(p.status, 0) << p.err;
+  EXPECT_NE(p.err.find("note: " + stl + ": the part sits"), std::string::npos) << p.err;
+  const auto pj = nlohmann::json::parse(readFile(plan_json));
+  EXPECT_EQ(pj.at("options").at("input_precision").at("encoding"), "float32");
+
+  // The same part at its origin as written by hand: exact decimals, nothing raised, no note.
+  const RunResult n = runDualgrasp("model " + kAssets + "l-block.obj --json -");
+  ASSERT_EQ(n.status, 0) << n.err;
+  EXPECT_EQ(n.err, "");
+  const auto nj = nlohmann::json::parse(n.out);
+  EXPECT_EQ(nj.at("input_precision").at("encoding"), "decimal");
+  EXPECT_FALSE(nj.at("input_precision").at("tolerances_raised").get<bool>());
+  EXPECT_TRUE(nj.at("input_precision").at("note").is_null());
 }

@@ -248,7 +248,7 @@ TEST_F(ViewerPlan, GripperBoxesMatchTheGeometry) {
   const auto boxes = gripperBoxes(gripper_, pose);
   const GripperGeometry geo = gripperGeometry(gripper_, 10);
   // Corner 7 is (hi.x, hi.y, hi.z) in the gripper frame, placed by the rotation at roll 0.
-  const Mat3 R = gripperRotation(pose.axis, 0);
+  const Mat3 R = gripperRotation(pose.axis, 0, pose.level_reference);
   EXPECT_LT((boxes[0].corners[7] - (pose.center + R * geo.outside.hi)).norm(), 1e-9);
   EXPECT_LT((boxes[2].corners[0] - (pose.center + R * geo.pads[0].lo)).norm(), 1e-9);
 }

@@ -79,22 +79,22 @@ TEST(Gripper, FrameAndRollConvention) {
   std::uniform_real_distribution<double> U(-1, 1);
   for (int k = 0; k < 200; ++k) {
     const Vec3 axis = Vec3(U(rng), U(rng), U(rng)).normalized();
-    const Mat3 R0 = gripperRotation(axis, 0);
+    const Mat3 R0 = gripperRotation(axis, 0, Vec3(0, 0, -1));
     EXPECT_NEAR((R0.transpose() * R0 - Mat3::Identity()).norm(), 0, 1e-12);
     EXPECT_NEAR(R0.determinant(), 1, 1e-12);
     EXPECT_NEAR((R0.col(0) - axis).norm(), 0, 1e-12);
     EXPECT_NEAR((R0.col(1) - R0.col(2).cross(R0.col(0))).norm(), 0, 1e-12);  // y = z × x
     // Roll 0 is the approach nearest to −y among all rolls.
     for (double roll = 0.1; roll < 2 * M_PI; roll += 0.1)
-      EXPECT_LE(gripperRotation(axis, roll).col(2).dot(-Vec3::UnitY()), R0.col(2).dot(-Vec3::UnitY()) + 1e-12);
+      EXPECT_LE(gripperRotation(axis, roll, Vec3(0, 0, -1)).col(2).dot(-Vec3::UnitY()), R0.col(2).dot(-Vec3::UnitY()) + 1e-12);
     // Roll turns z about x (right-handed).
-    const Mat3 R = gripperRotation(axis, 0.7);
+    const Mat3 R = gripperRotation(axis, 0.7, Vec3(0, 0, -1));
     const Mat3 turn = Eigen::AngleAxisd(0.7, axis).toRotationMatrix();
     EXPECT_NEAR((R.col(2) - turn * R0.col(2)).norm(), 0, 1e-12);
   }
   // Vertical axis: −z reference, still a rotation.
   for (const Vec3 axis : {Vec3(0, 1, 0), Vec3(0, -1, 0), Vec3(1e-9, 1, 0).normalized()}) {
-    const Mat3 R = gripperRotation(axis, 0);
+    const Mat3 R = gripperRotation(axis, 0, Vec3(0, 0, -1));
     EXPECT_TRUE(R.allFinite());
     EXPECT_NEAR(R.determinant(), 1, 1e-12);
     EXPECT_NEAR(R.col(2).dot(Vec3(0, 0, -1)), 1, 1e-9);
@@ -105,7 +105,7 @@ TEST(Gripper, FrameAndRollConvention) {
   p.roll = 0.3;
   const Mat4 T = gripperToModel(p);
   EXPECT_NEAR((T.topRightCorner<3, 1>() - p.center).norm(), 0, 0);
-  EXPECT_NEAR((T.topLeftCorner<3, 3>() - gripperRotation(p.axis, p.roll)).norm(), 0, 0);
+  EXPECT_NEAR((T.topLeftCorner<3, 3>() - gripperRotation(p)).norm(), 0, 0);
   EXPECT_EQ(T(3, 3), 1.0);
 }
 
@@ -150,7 +150,7 @@ TEST(Gripper, SignedDualModels) {
     p.width = 30;
     const GripperDualModel D = dualizeGripper(g, p, 100);
     const GripperGeometry G = gripperGeometry(g, p.width);
-    const Mat3 R = gripperRotation(p.axis, p.roll);
+    const Mat3 R = gripperRotation(p);
     for (int m = 0; m < 2; ++m) {
       const auto& planes = m == 0 ? D.outside : D.inside;
       const GripperBox& box = m == 0 ? G.outside : G.inside;

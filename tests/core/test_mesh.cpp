@@ -236,7 +236,9 @@ TEST(MeshCorpus, CadStlsNeedTheRelativeWeld) {
       EXPECT_NE(std::string(e.what()).find("open edges"), std::string::npos) << e.what();
     }
   }
-  EXPECT_GE(openWithExact, 1);
+  // The weld never falls below two roundings of the input (core/precision.h): the float32
+  // STLs' −2.7e-16 beside 0 lie far inside that, so even a requested weld of 0 closes them.
+  EXPECT_EQ(openWithExact, 0);
 }
 
 TEST(MeshCorpus, BoxStlHasTenBodiesAndEachCanBeChosen) {
@@ -370,9 +372,9 @@ TEST(MeshImport, BadFilesThrowNamingTheFile) {
   expectRefused(dir.file("model.xyz", "v 0 0 0\n"), "unknown extension '.xyz' (supported: obj stl ply off gltf glb)");
   expectRefused(dir.file("noext", "v 0 0 0\n"), "unknown extension");
   expectRefused(dir.file("nan.obj", "v nan 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 3 4\n"),
-                "1 vertices have non-finite coordinates (first: vertex 0)");
+                "line 1: non-finite coordinate");
   expectRefused(dir.file("inf.obj", "v 0 0 0\nv 1 0 0\nv 0 inf 0\nv 0 0 -inf\nf 1 2 3\nf 1 3 4\n"),
-                "2 vertices have non-finite coordinates (first: vertex 2)");
+                "line 3: non-finite coordinate");
   expectRefused(dir.file("lines.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\nl 2 3\n"), "");
   expectRefused(dir.file("badindex.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n"), "");
   expectRefused(dir.file("text.stl", "this is not an stl file\n"), "");

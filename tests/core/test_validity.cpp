@@ -209,7 +209,7 @@ TEST(PoseCheck, ApproachFromAboveIsValidFromBelowHitsTheTable) {
   PoseChecker checker(M, g);
   const GraspPose above = graspPoseFor(M, xm, xp, Vec3(0, 0.3, 0), 0.0);
   EXPECT_NEAR(above.width, 2.0, 1e-12);
-  const Mat3 R = gripperRotation(above.axis, above.roll);
+  const Mat3 R = gripperRotation(above);
   EXPECT_NEAR(R.col(2).dot(-Vec3::UnitY()), 1.0, 1e-12);  // roll 0 approaches from above
   PoseVerdict v = checker.checkPose(above, xm, xp);
   EXPECT_TRUE(v.valid) << reasonName(v.reason);
@@ -310,7 +310,7 @@ TEST(PoseCheck, PadFractionOverManyHolesMatchesTheWholePolygon) {
     const GraspPose pose = graspPoseFor(M, xm, xp, Vec3(0, u(rng), u(rng)), roll(rng));
     const double got = checker.padFractions(pose, xm, xp)[0];
     // The oracle: pad rectangle and the whole face polygon in the pad's plane coordinates.
-    const Mat3 R = gripperRotation(pose.axis, pose.roll);
+    const Mat3 R = gripperRotation(pose);
     const GripperBox pad = gripperGeometry(gripper, pose.width).pads[0];  // a copy: the geometry is a temporary
     auto to2 = [&](const Vec3& p) {
       const Vec3 d = p - pose.center;
@@ -452,7 +452,7 @@ TEST(Interference, GripperBodyTest693MatchesThePartBoxes) {
     pose.roll = 1.0;
     pose.width = 1.3;
     pose.center = trial == 0 ? Vec3(0.3, -0.2, 0.1) : Vec3::Zero();
-    if (trial == 1) pose.center = -gripperRotation(pose.axis, pose.roll) * Vec3(0, 0, 0.2);  // z = 0.2 plane (tip) through origin
+    if (trial == 1) pose.center = -gripperRotation(pose) * Vec3(0, 0, 0.2);  // z = 0.2 plane (tip) through origin
     const GripperDualModel D = dualizeGripper(g, pose, 5.0);
     bool any_invalid = false;
     for (const auto& pl : D.outside) {
@@ -461,7 +461,7 @@ TEST(Interference, GripperBodyTest693MatchesThePartBoxes) {
     }
     EXPECT_EQ(any_invalid, trial == 1);
     const GripperGeometry G = gripperGeometry(g, pose.width);
-    const Mat3 R = gripperRotation(pose.axis, pose.roll);
+    const Mat3 R = gripperRotation(pose);
     int inside = 0;
     for (int k = 0; k < 20000; ++k) {
       const Vec3 l(1.5 * U(rng), 0.4 * U(rng), -0.8 + 1.2 * U(rng));

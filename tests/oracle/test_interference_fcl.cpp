@@ -164,7 +164,7 @@ TEST(InterferenceOracle, AgreesWithFclPlusContainmentOnTheCorpus) {
         pose.axis = Vec3(U(rng) - 0.5, U(rng) - 0.5, U(rng) - 0.5).normalized();
         pose.roll = 2 * M_PI * U(rng);
         pose.width = g.min_opening + U(rng) * (g.max_opening - g.min_opening);
-        const Mat3 R = gripperRotation(pose.axis, pose.roll);
+        const Mat3 R = gripperRotation(pose);
         const auto parts = checker.partBoxes(pose.width);
         bool any = false;
         for (int p = 0; p < 3; ++p) {
