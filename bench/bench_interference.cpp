@@ -114,7 +114,7 @@ Row run(const std::string& name, const DualModel& M, int poses) {
   const fcl::CollisionRequestd req;
   t0 = Clock::now();
   for (int k = 0; k < poses; ++k) {
-    const Mat3 R = gripperRotation(ps[k].axis, ps[k].roll);
+    const Mat3 R = gripperRotation(ps[k]);
     const auto parts = checker.partBoxes(ps[k].width);
     bool any = false;
     for (int p = 0; p < 3 && !any; ++p) {

@@ -26,7 +26,7 @@ GripperBox placeBox(const dg::GripperBox& b, const Mat3& R, const Vec3& c, Gripp
 
 std::vector<GripperBox> gripperBoxes(const GripperParams& g, const GraspPose& pose) {
   const GripperGeometry geo = gripperGeometry(g, pose.width);
-  const Mat3 R = gripperRotation(pose.axis, pose.roll);
+  const Mat3 R = gripperRotation(pose);
   std::vector<GripperBox> out;
   out.push_back(placeBox(geo.outside, R, pose.center, GripperBox::Part::Outside));
   // G_i is open past G_o at the tip and the sides (§4.1); drawn, it is cut to G_o's y and z
@@ -120,7 +120,7 @@ PlanOverlay planOverlay(const DualModel& m, const PlanResult& plan, const PoseCh
     if (o.part != GripperPart::none) {
       // The part that meets the object (or the table), as its own red box.
       const auto parts = gripperGeometry(checker.gripper(), pose.width).parts;
-      const Mat3 R = gripperRotation(pose.axis, pose.roll);
+      const Mat3 R = gripperRotation(pose);
       ov.fail_gripper.push_back(int(ov.gripper.size()));
       ov.gripper.push_back(placeBox(parts[size_t(int(o.part))], R, pose.center, GripperBox::Part::Outside));
     }
