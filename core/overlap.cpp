@@ -9,6 +9,8 @@
 #include "core/error.h"
 #include "core/polygon_boolean.h"
 
+#include <boost/geometry/algorithms/point_on_surface.hpp>
+
 namespace dg {
 
 namespace {
@@ -22,11 +24,6 @@ BgPolygon facePolygon(const DualModel& m, int f, const OverlapPolygon& op, const
     std::vector<BgPoint> ring;
     for (int v : F.loops[l]) {
       Vec2 p = op.to2d(projectOntoPlane(m.vertices[v].position, dual_i));
-      // On a grid of 1/16 of the contact tolerance: Boost.Geometry's answer for touching or
-      // collinear edges turns on the last bits, which a rigid motion of the input changes; on
-      // the grid the same part gives the same coordinates wherever it sits.
-      const double g = op.grid;
-      if (g > 0) p = Vec2(std::round(p.x() / g) * g, std::round(p.y() / g) * g);
       ring.push_back(BgPoint(p.x(), p.y()));
     }
     ring.push_back(ring.front());
@@ -144,6 +141,21 @@ Vec2 OverlapPolygon::nearestPoint(const Vec2& p) const {
   return best;
 }
 
+namespace {
+// True when every piece of a computed intersection of a and b lies in both: an interior point
+// of each piece (above `min_area`) is covered by a and by b.
+bool insideBoth(const BgMulti& out, const BgPolygon& a, const BgPolygon& b, double min_area, double tol) {
+  auto in = [tol](const BgPoint& p, const BgPolygon& poly) { return bg::covered_by(p, poly) || bg::distance(p, poly) <= tol; };
+  for (const BgPolygon& piece : out) {
+    if (std::abs(bg::area(piece)) <= min_area) continue;
+    BgPoint inner;  // on the piece's surface, perhaps on its boundary: hence the tolerance
+    bg::point_on_surface(piece, inner);
+    if (!in(inner, a) || !in(inner, b)) return false;
+  }
+  return true;
+}
+}  // namespace
+
 OverlapPolygon overlapPolygon(const DualModel& m, int fi, int fj) {
   const int nf = int(m.faces.size());
   if (fi < 0 || fj < 0 || fi >= nf || fj >= nf || fi == fj) throw Error(m.source, "bad face pair for the overlap polygon");
@@ -162,13 +174,35 @@ OverlapPolygon overlapPolygon(const DualModel& m, int fi, int fj) {
                         : Vec3((std::abs(Fi.normal.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).cross(Fi.normal).normalized());
   }
   op.v = Fi.normal.cross(op.u);
-  op.grid = m.tolerances.on_plane * m.diagonal / 16;
   BgPolygon pi = facePolygon(m, fi, op, Fi.dual);
   BgPolygon pj = facePolygon(m, fj, op, Fi.dual);
-  BgMulti out;
-  bg::intersection(pi, pj, out);
   const double tol = m.tolerances.on_plane * m.diagonal;
   const double min_area = tol * tol;
+  BgMulti out;
+  bg::intersection(pi, pj, out);
+  {
+    // Boost.Geometry can answer wrongly for faces that touch along nearly collinear edges (the
+    // whole of one face, or nothing, for two rectangles sharing an edge, depending on the last
+    // bits of the coordinates, which a rigid motion of the input changes). On a grid of 1/1024 of
+    // the contact tolerance such edges are exactly collinear, which it handles. The answer on the
+    // grid checks the precise one: when they disagree by more than the grid can explain, or a
+    // piece of the precise one lies outside a face, the grid's answer is taken (its rounding,
+    // 1/2048 of the contact tolerance, is below every tolerance that reads the overlap).
+    const double g = tol / 1024;
+    auto snap = [g](BgPolygon p) {
+      bg::for_each_point(p, [g](BgPoint& q) {
+        bg::set<0>(q, std::round(bg::get<0>(q) / g) * g);
+        bg::set<1>(q, std::round(bg::get<1>(q) / g) * g);
+      });
+      return p;
+    };
+    const BgPolygon si = snap(pi), sj = snap(pj);
+    BgMulti on_grid;
+    bg::intersection(si, sj, on_grid);
+    const double slack = g * (bg::perimeter(pi) + bg::perimeter(pj)) + 4 * min_area;
+    if (!insideBoth(out, pi, pj, min_area, tol) || std::abs(bg::area(out) - bg::area(on_grid)) > slack)
+      out = insideBoth(on_grid, si, sj, min_area, tol) ? on_grid : BgMulti{};
+  }
   for (const BgPolygon& poly : out) {
     double a = bg::area(poly);  // positive for Boost's clockwise outer rings
     if (std::abs(a) <= min_area) continue;

@@ -20,7 +20,6 @@ struct OverlapPolygon {
   int fi = -1, fj = -1;
   // Face i's plane: p = origin + x·u + y·v, with u × v = n_i (face i's outward normal).
   Vec3 origin = Vec3::Zero(), u = Vec3::UnitX(), v = Vec3::UnitY(), normal = Vec3::UnitZ();
-  double grid = 0;  // the faces' plane coordinates are snapped to this grid (file units), 0: none
   std::vector<PlanePolygon> pieces;  // empty when the faces do not overlap
   double area = 0;                   // file units²
 

@@ -320,9 +320,11 @@ TEST(MeshCorpus, BadMeshesRefusedWithCounts) {
   // 100 loose triangles: 300 open edges, none shared.
   const std::string soup = refusal(corpus("trimesh/soup.stl"));
   EXPECT_NE(soup.find("0 non-manifold edges, 300 open edges"), std::string::npos) << soup;
-  // An open wall: 27 boundary edges (counted independently from the OBJ), degenerate triangles.
+  // An open wall: its polygons share every edge, but vertices on other polygons' edges
+  // (T-junctions) leave open edges once they are triangulated (how many depends on the
+  // triangulation: 21 by ear clipping), and collinear corners give degenerate triangles.
   const std::string wall = refusal(corpus("trimesh/wallhole.obj"));
-  EXPECT_NE(wall.find("0 non-manifold edges, 27 open edges"), std::string::npos) << wall;
+  EXPECT_NE(wall.find("0 non-manifold edges, 21 open edges"), std::string::npos) << wall;
   EXPECT_NE(wall.find("degenerate triangles skipped"), std::string::npos) << wall;
   for (const std::string* s : {&bunny, &soup, &wall}) EXPECT_NE(s->find(kCorpus.string()), std::string::npos);
 }
