@@ -421,6 +421,7 @@ void addBenchCommand(CLI::App& root) {
   cmd->add_option("--corpus", args->corpus,
                   "Corpus folder for the default files (default: $DUALGRASP_CORPUS_DIR, else the first "
                   "shared/corpus above the executable)");
+  cmd->footer("Example: dualgrasp bench model --generated --repeat 1 --json bench.json");
   cmd->callback([args] {
     struct Input {
       std::string name, path, source;  // source: what the JSON names (generated files are removed)

@@ -849,6 +849,7 @@ void addFiguresCommand(CLI::App& root) {
   cmd->add_option("--only", a->only, "Only the figures whose file name contains this text");
   cmd->add_option("--backend", a->backends, "Context backends to try in order (egl, glfw)")->delimiter(',');
   cmd->add_flag("--list", a->list, "Print the figure files and what each shows, render nothing");
+  cmd->footer("Example: dualgrasp figures --out screenshots --only fig1");
   cmd->callback([a] {
     const auto& list = figureList();
     if (a->list) {

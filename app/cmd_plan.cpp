@@ -1,8 +1,11 @@
-// `dualgrasp plan FILE [--gripper G] [--unit U] [--rolls N] [--points-per-pair K] [--json PATH|-]
-// [--csv PATH] [--rejected] [--threads N]`: the generate-and-test planner of chapter 7.
+// `dualgrasp plan FILE [--gripper G] [--unit U] [--rolls N] [--points-per-pair K] [--pad-fraction F]
+// [--frame file|model] [--pose-of pads|flange] [--pregrasp D] [--rank thesis|quality]
+// [--json PATH|-] [--csv PATH|-] [--rejected] [--threads N] [--rest K] [--body K]`: the
+// generate-and-test planner of chapter 7, then roll intervals and quality per valid grasp.
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -18,7 +21,8 @@ namespace dg::app {
 
 void addPlanCommand(CLI::App& root) {
   struct Args {
-    std::string file, json, csv;
+    std::string file, json, csv, frame = "file", pose_of = "pads", rank = "thesis";
+    double pregrasp = 0;
     int rest = -1, body = -1, rolls = 36, points = 16, threads = 0;
     double pad_fraction = 0.1;
     bool rejected = false;
@@ -28,20 +32,35 @@ void addPlanCommand(CLI::App& root) {
   CLI::App* cmd = root.add_subcommand("plan", "Find valid parallel-jaw grasps (FC -> FPO -> overlap -> points -> rolls -> checks)");
   cmd->add_option("FILE", a->file, "Mesh file")->required();
   addGripperOptions(*cmd, a->gripper);
-  cmd->add_option("--rolls", a->rolls, "Roll angles per grasp point, evenly over 360 degrees (roll 0: approach from above)");
-  cmd->add_option("--points-per-pair", a->points, "Cap on grasp points per face pair");
-  cmd->add_option("--pad-fraction", a->pad_fraction, "Fraction of each pad that must lie on its face");
-  cmd->add_option("--json", a->json, "Write the dualgrasp.plan/1 document to PATH (- for stdout)");
-  cmd->add_option("--csv", a->csv, "Write one row per valid grasp (pose in the file frame) to PATH (- for stdout)");
+  cmd->add_option("--rolls", a->rolls, "Roll angles per grasp point, evenly over 360 degrees (roll 0: approach from above)")
+      ->capture_default_str();
+  cmd->add_option("--points-per-pair", a->points, "Cap on grasp points per face pair")->capture_default_str();
+  cmd->add_option("--pad-fraction", a->pad_fraction, "Fraction of each pad that must lie on its face")->capture_default_str();
+  cmd->add_option("--frame", a->frame, "Frame of every pose, point and direction written: file (the mesh's) or model")
+      ->check(CLI::IsMember({"file", "model"}))
+      ->capture_default_str();
+  cmd->add_option("--pose-of", a->pose_of, "Which frame the poses place: pads (centre between the pads) or flange")
+      ->check(CLI::IsMember({"pads", "flange"}))
+      ->capture_default_str();
+  cmd->add_option("--pregrasp", a->pregrasp, "Also give the pre-grasp pose D back along the approach (mesh units; 0: none)")
+      ->capture_default_str();
+  cmd->add_option("--rank", a->rank, "Grasp order: thesis ((7.1.10) pair order) or quality (combined score)")
+      ->check(CLI::IsMember({"thesis", "quality"}))
+      ->capture_default_str();
+  cmd->add_option("--json", a->json, "Write the dualgrasp.plan/2 document to PATH (- for stdout)");
+  cmd->add_option("--csv", a->csv, "Write one row per valid grasp to PATH (- for stdout)");
   cmd->add_flag("--rejected", a->rejected, "Include every rejected pose with its reason in the JSON");
-  cmd->add_option("--threads", a->threads, "Worker threads (0: all cores); results do not depend on it");
-  cmd->add_option("--rest", a->rest, "Face id the object rests on");
-  cmd->add_option("--body", a->body, "Which closed body of the file to use");
+  cmd->add_option("--threads", a->threads, "Worker threads (0: all cores); results do not depend on it")->capture_default_str();
+  cmd->add_option("--rest", a->rest, "Face id the object rests on (-1: the stable hull facet with the lowest centroid)")
+      ->capture_default_str();
+  cmd->add_option("--body", a->body, "Which closed body of the file to use (-1: the largest)")->capture_default_str();
+  cmd->footer("Example: dualgrasp plan part.stl --gripper robotiq-2f-85 --unit in --pose-of flange --pregrasp 2 --csv grasps.csv");
   cmd->callback([a] {
     if (a->rolls < 1) throw Error("--rolls must be at least 1 (got " + std::to_string(a->rolls) + ")");
     if (a->points < 1) throw Error("--points-per-pair must be at least 1 (got " + std::to_string(a->points) + ")");
     if (a->threads < 0) throw Error("--threads must not be negative");
     if (!(a->pad_fraction >= 0 && a->pad_fraction <= 1)) throw Error("--pad-fraction must lie in [0, 1]");
+    if (!(a->pregrasp >= 0) || !std::isfinite(a->pregrasp)) throw Error("--pregrasp must be a finite distance >= 0");
     ModelOptions mo;
     mo.rest_face = a->rest;
     mo.body = a->body;
@@ -78,7 +97,15 @@ void addPlanCommand(CLI::App& root) {
     };
     PlanResult result = plan(model, gripper, po, progress);
     if (printed) std::fprintf(stderr, "\r%40s\r", "");
-    PlanReportInput in{model, gripper, source, a->gripper.unit, po, result};
+    GraspAnalysisOptions ao;
+    ao.threads = a->threads;
+    const GraspAnalysis analysis = analyzeGrasps(model, gripper, po, result, ao);
+    PlanOutputOptions out;
+    out.frame = parseOutputFrame(a->frame);
+    out.pose_of = parsePoseOf(a->pose_of);
+    out.pregrasp = a->pregrasp;
+    out.rank = a->rank == "quality" ? RankBy::quality : RankBy::thesis;
+    PlanReportInput in{model, gripper, source, a->gripper.unit, po, result, analysis, out};
     Json j;
     std::string csv;
     if (!a->json.empty()) j = planJson(in, a->rejected);

@@ -203,6 +203,7 @@ void addSnapshotCommand(CLI::App& root) {
   cmd->add_flag("--ui", a->ui, "Draw the viewer's panels into the image");
   cmd->add_flag("--empty-scene", a->empty_scene,
                 "Render nothing (no FILE): the benchmark's floor for the same image size");
+  cmd->footer("Example: dualgrasp snapshot assets/fig1-offcentre-notch.obj -o fig1.png --size 1600x800 --highlight B,C");
   cmd->callback([a] {
     render::SnapshotOptions o;
     std::tie(o.width, o.height) = parseSize(a->size);

@@ -25,6 +25,7 @@ void addViewCommand(CLI::App& root) {
   cmd->add_option("--size", a->size, "Window size WxH (screen coordinates)");
   cmd->add_option("--settings", a->o.settings_file, "Settings file (default: $XDG_CONFIG_HOME/dualgrasp/settings.ini)");
   cmd->add_flag("--no-settings", a->o.no_settings, "Neither read nor write the settings file");
+  cmd->footer("Example: dualgrasp view assets/fig1-offcentre-notch.obj --gripper robotiq-2f-85");
   cmd->callback([a] {
     if (!a->size.empty()) {
       std::smatch m;

@@ -42,7 +42,7 @@ GripperParams parseGripperJson(const std::string& text, const std::string& sourc
   g.name = std::filesystem::path(source).stem().string();
   for (auto it = j.begin(); it != j.end(); ++it) {
     const std::string& k = it.key();
-    bool known = k == "name" || k == "unit";
+    bool known = k == "name" || k == "unit" || k == "flange_to_pad";
     for (const auto& key : gripperLengths()) known = known || k == key.key;
     if (!known) throw Error(source, "unknown gripper key '" + k + "'");
   }
@@ -52,6 +52,10 @@ GripperParams parseGripperJson(const std::string& text, const std::string& sourc
     if (!v.is_number())
       throw Error(source, std::string("gripper key '") + key.key + "' must be a number");
     g.*(key.member) = v.get<double>();
+  }
+  if (j.contains("flange_to_pad")) {  // optional: 0 or absent means the palm's back face
+    if (!j["flange_to_pad"].is_number()) throw Error(source, "gripper key 'flange_to_pad' must be a number");
+    g.flange_to_pad = j["flange_to_pad"].get<double>();
   }
   if (j.contains("name")) {
     if (!j["name"].is_string()) throw Error(source, "gripper key 'name' must be a string");
@@ -102,6 +106,7 @@ nlohmann::json gripperToJson(const GripperParams& g, const std::string& unit) {
   nlohmann::json j;
   j["name"] = g.name;
   for (const auto& key : gripperLengths()) j[key.key] = g.*(key.member);
+  j["flange_to_pad"] = flangeToPad(g);
   if (!unit.empty()) j["unit"] = unit;
   return j;
 }

@@ -20,8 +20,9 @@ struct GripperChoice {
 void addGripperOptions(CLI::App& cmd, GripperChoice& choice);
 
 // Parses a gripper JSON object. Keys: max_opening, min_opening, finger_length, finger_width,
-// finger_thickness, palm_depth, palm_width, pad_length (numbers), optional name and unit
-// (mm|cm|m|in). Lengths are in the mesh's unit `mesh_unit` unless "unit" says otherwise, in
+// finger_thickness, palm_depth, palm_width, pad_length (numbers), optional flange_to_pad (the
+// flange → pad-centre distance along the approach; absent or 0: the palm's back face), name and
+// unit (mm|cm|m|in). Lengths are in the mesh's unit `mesh_unit` unless "unit" says otherwise, in
 // which case they are converted. Throws dg::Error(source, problem) for bad JSON, a missing or
 // non-numeric key, an unknown key or unit, and every check of validateGripper.
 GripperParams parseGripperJson(const std::string& text, const std::string& source,
@@ -36,7 +37,8 @@ GripperParams readGripperFile(const std::string& path, const std::string& mesh_u
 GripperParams resolveGripper(const GripperChoice& choice, double diagonal,
                              std::string* note = nullptr);
 
-// The parameters as JSON (every key parseGripperJson reads, plus "unit" when given).
+// The parameters as JSON (every key parseGripperJson reads, flange_to_pad as flangeToPad(g), plus
+// "unit" when given).
 nlohmann::json gripperToJson(const GripperParams& g, const std::string& unit = "");
 
 }  // namespace dg::app

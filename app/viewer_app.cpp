@@ -319,12 +319,20 @@ void Viewer::updatePose() {
   if (!planMatchesModel() || step_.pair < 0) {
     report_ = {};
     sweep_.clear();
+    sweep_intervals_.clear();
     return;
   }
   report_ = evaluatePose(*model_, *plan_, *checker_, plan_options_, step_);
   if (sweep_key_ != std::array<int, 2>{step_.pair, step_.point}) {
     sweep_ = rollSweep(*model_, *plan_, *checker_, plan_options_, step_);
     sweep_key_ = {step_.pair, step_.point};
+    // The roll ring's outer arcs: the sweep's valid runs with their ends bisected to 0.01°.
+    std::vector<bool> ok;
+    for (const PoseVerdict& v : sweep_) ok.push_back(v.valid);
+    const PairResult& p = plan_->pairs[size_t(step_.pair)];
+    sweep_intervals_.clear();
+    if (step_.point >= 0 && step_.point < int(p.points.size()))
+      sweep_intervals_ = rollIntervals(*checker_, *model_, p.fi, p.fj, p.points[size_t(step_.point)], ok);
   }
 }
 

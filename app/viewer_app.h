@@ -14,6 +14,7 @@
 #include "app/viewer_planner.h"
 #include "app/viewer_script.h"
 #include "app/viewer_state.h"
+#include "core/roll_intervals.h"
 #include "render/context.h"
 #include "render/renderer.h"
 
@@ -144,6 +145,7 @@ private:
   StepState step_;
   PoseReport report_;
   std::vector<PoseVerdict> sweep_;
+  std::vector<RollInterval> sweep_intervals_;  // maximal valid-roll intervals of the sweep
   std::array<int, 2> sweep_key_{-2, -2};
   bool pose_dirty_ = true;
   bool playing_ = false;

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <numeric>
 
+#include "app/plan_json.h"
 #include "app/viewer_app.h"
 #include "core/error.h"
 
@@ -438,6 +439,12 @@ void Viewer::panelPlanner() {
     ImGui::SameLine();
     ImGui::Text("%s (%d)", reasonName(r), reasonCriterion(r));
   }
+  // The same lines as `dualgrasp plan` prints when nothing is valid.
+  for (const std::string& h : noGraspHints(*plan_model_, plan_gripper_, settings_.unit, c)) {
+    ImGui::PushStyleColor(ImGuiCol_Text, kBad);
+    ImGui::TextWrapped("why: %s", h.c_str());
+    ImGui::PopStyleColor();
+  }
 }
 
 void Viewer::panelPairs() {
@@ -525,6 +532,12 @@ void Viewer::drawRollDiagram() {
     dl->PathFillConvex(reasonColor(sweep_[size_t(k)].reason));
     ++seen[sweep_[size_t(k)].reason];
   }
+  // The valid-roll intervals, ends to 0.01°, as dark arcs just outside the ring.
+  for (const RollInterval& iv : sweep_intervals_) {
+    const float b0 = float(2 * M_PI * iv.start_deg / 360 - M_PI / 2), b1 = float(2 * M_PI * iv.end_deg / 360 - M_PI / 2);
+    dl->PathArcTo(c, r * 1.08f, b0, b1, std::max(8, int(iv.length() / 4)));
+    dl->PathStroke(IM_COL32(20, 110, 40, 255), 0, 3.0f * ui_scale_);
+  }
   const float a = float(2 * M_PI * step_.roll / n - M_PI / 2);
   dl->AddLine(c, ImVec2(c.x + std::cos(a) * r * 1.1f, c.y + std::sin(a) * r * 1.1f), IM_COL32(0, 0, 0, 255), 2.5f * ui_scale_);
   ImGui::Dummy(ImVec2(2 * r + 12, 2 * r + 12));
@@ -536,6 +549,10 @@ void Viewer::drawRollDiagram() {
                        ImGuiColorEditFlags_NoTooltip, ImVec2(10 * ui_scale_, 10 * ui_scale_));
     ImGui::SameLine();
     ImGui::Text("%s %d", reason == Reason::none ? "valid" : reasonName(reason), count);
+  }
+  for (const RollInterval& iv : sweep_intervals_) {
+    if (iv.full) ImGui::Text("valid: every roll");
+    else ImGui::Text("valid: %.2f to %.2f deg", iv.start_deg, iv.end_deg);
   }
   ImGui::EndGroup();
 }

@@ -50,6 +50,17 @@ void validateGripper(const GripperParams& g, const std::string& source) {
   if (g.pad_length > g.finger_length)
     throw Error(source, "gripper pad_length (" + fmt(g.pad_length) +
                             ") is longer than finger_length (" + fmt(g.finger_length) + ")");
+  if (!std::isfinite(g.flange_to_pad) || g.flange_to_pad < 0)
+    throw Error(source, "gripper flange_to_pad must be a finite length >= 0 (0: the palm's back face)");
+  const double palm_face = g.finger_length - 0.5 * g.pad_length;
+  if (g.flange_to_pad > 0 && g.flange_to_pad < palm_face)
+    throw Error(source, "gripper flange_to_pad (" + fmt(g.flange_to_pad) +
+                            ") puts the flange in front of the palm face (finger_length - pad_length/2 = " +
+                            fmt(palm_face) + ")");
+}
+
+double flangeToPad(const GripperParams& g) {
+  return g.flange_to_pad > 0 ? g.flange_to_pad : g.finger_length + g.palm_depth - 0.5 * g.pad_length;
 }
 
 const std::vector<GripperPreset>& gripperPresets() {
@@ -62,9 +73,13 @@ const std::vector<GripperPreset>& gripperPresets() {
       // Stroke 85 mm: Robotiq 2F-85 product specifications. The other numbers are
       // approximations read off the 2F-85 technical drawing (instruction manual §6.1) with the
       // standard fingertip pads; the fingers are modelled parallel (the real linkage arcs).
-      r.mm = {"robotiq-2f-85", 85.0, 0.0, 38.0, 22.0, 9.0, 100.0, 75.0, 22.0};
+      // Flange → pad centre 127 mm: the back of this palm (38 + 100 − 22/2), i.e. the same
+      // drawing-based approximation; no datasheet TCP number is used.
+      r.mm = {"robotiq-2f-85", 85.0, 0.0, 38.0, 22.0, 9.0, 100.0, 75.0, 22.0, 127.0};
       r.source = "stroke 85 mm (Robotiq 2F-85 specifications); finger 38x22x9, pad 22, "
-                 "palm 100 deep x 75 wide approximate (technical drawing)";
+                 "palm 100 deep x 75 wide approximate (technical drawing); flange to pad centre "
+                 "127 = palm back of these approximate dimensions, not a datasheet value: "
+                 "measure it with your coupling";
       p.push_back(r);
     }
     {
@@ -72,9 +87,13 @@ const std::vector<GripperPreset>& gripperPresets() {
       r.name = "robotiq-2f-140";
       // Stroke 140 mm: Robotiq 2F-140 product specifications; other numbers approximate,
       // from the 2F-140 technical drawing (instruction manual §6.1).
-      r.mm = {"robotiq-2f-140", 140.0, 0.0, 50.0, 27.0, 10.0, 110.0, 75.0, 30.0};
+      // Flange → pad centre 145 mm: the back of this palm (50 + 110 − 30/2), not a datasheet
+      // number.
+      r.mm = {"robotiq-2f-140", 140.0, 0.0, 50.0, 27.0, 10.0, 110.0, 75.0, 30.0, 145.0};
       r.source = "stroke 140 mm (Robotiq 2F-140 specifications); finger 50x27x10, pad 30, "
-                 "palm 110 deep x 75 wide approximate (technical drawing)";
+                 "palm 110 deep x 75 wide approximate (technical drawing); flange to pad centre "
+                 "145 = palm back of these approximate dimensions, not a datasheet value: "
+                 "measure it with your coupling";
       p.push_back(r);
     }
     {
@@ -83,9 +102,12 @@ const std::vector<GripperPreset>& gripperPresets() {
       // Stroke 80 mm (2 × 40 mm): Franka Emika Hand datasheet. Palm depth 58.4 mm and finger
       // length 45 mm: flange → finger base 0.0584 m and flange → TCP 0.1034 m in the
       // franka_description hand model. Finger width/thickness, pad and palm width approximate.
-      r.mm = {"franka-hand", 80.0, 0.0, 45.0, 20.0, 10.0, 58.4, 60.0, 18.0};
+      // Flange → pad centre 94.4 mm: flange → TCP 103.4 mm (the fingertip centre in
+      // franka_description) less half the 18 mm pad.
+      r.mm = {"franka-hand", 80.0, 0.0, 45.0, 20.0, 10.0, 58.4, 60.0, 18.0, 94.4};
       r.source = "stroke 80 mm (Franka Hand datasheet); palm depth 58.4, finger length 45 "
-                 "(franka_description); finger 20x10, pad 18, palm width 60 approximate";
+                 "(franka_description); finger 20x10, pad 18, palm width 60 approximate; flange "
+                 "to pad centre 94.4 = flange to TCP 103.4 (franka_description) - pad 18/2";
       p.push_back(r);
     }
     return p;
@@ -104,6 +126,7 @@ double millimetresPerUnit(const std::string& unit) {
 GripperParams scaledGripper(const GripperParams& g, double factor) {
   GripperParams s = g;
   for (const auto& l : gripperLengths()) s.*(l.member) = g.*(l.member) * factor;
+  s.flange_to_pad = g.flange_to_pad * factor;
   return s;
 }
 
@@ -135,6 +158,7 @@ GripperParams defaultGripper(double diagonal) {
 std::string describeGripper(const GripperParams& g) {
   std::string s = "gripper " + g.name + ":";
   for (const auto& l : gripperLengths()) s += std::string(" ") + l.key + "=" + fmt(g.*(l.member));
+  s += " flange_to_pad=" + fmt(flangeToPad(g));
   return s;
 }
 

@@ -28,7 +28,15 @@ struct GripperParams {
   double palm_depth = 0;        // along z
   double palm_width = 0;        // along y (its x extent is max_opening + 2 finger_thickness)
   double pad_length = 0;        // along z, at the fingertip; pad width = finger_width
+  // Distance along z from the flange (the robot's mounting face) back to the pad centre, the
+  // tool-centre offset of the pad frame. Not part of the collision model (a coupling between
+  // flange and palm is not modelled). 0: not given, taken as the palm's back face
+  // (finger_length + palm_depth − pad_length/2, see flangeToPad).
+  double flange_to_pad = 0;
 };
+
+// The flange → pad-centre distance to use: flange_to_pad when given, else the palm's back face.
+double flangeToPad(const GripperParams& g);
 
 // Every length of GripperParams with its JSON key, in file order (for I/O and scaling).
 struct GripperLength {
@@ -38,7 +46,9 @@ struct GripperLength {
 std::span<const GripperLength> gripperLengths();
 
 // Throws dg::Error(source, problem) for a non-finite, missing (zero) or negative dimension,
-// max_opening < min_opening, or pad_length > finger_length. min_opening may be 0.
+// max_opening < min_opening, or pad_length > finger_length. min_opening may be 0. A given
+// flange_to_pad must be finite and put the flange behind the palm face (≥ finger_length −
+// pad_length/2).
 void validateGripper(const GripperParams& g, const std::string& source);
 
 // A named real gripper; dimensions in millimetres. `source` says where each number comes from.
@@ -59,7 +69,7 @@ double millimetresPerUnit(const std::string& unit);
 // for an unknown preset (the message lists the known ones) or unit.
 GripperParams presetGripper(const std::string& name, const std::string& mesh_unit = "mm");
 
-// Every length multiplied by `factor` (unit conversion).
+// Every length (flange_to_pad included) multiplied by `factor` (unit conversion).
 GripperParams scaledGripper(const GripperParams& g, double factor);
 
 // Defaults that scale with the object: max opening = 0.6 × bbox diagonal, min = 0, finger

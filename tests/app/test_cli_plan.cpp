@@ -1,4 +1,6 @@
-// `dualgrasp plan`: the dualgrasp.plan/1 document, the CSV, byte-identical output across runs
+// `dualgrasp plan`: the dualgrasp.plan/2 document, the CSV, one frame per document (CSV and
+// JSON agree numerically; file and model frames are related by the model's `frame`), the
+// flange pose, the no-grasp hints (a part drawn in inches), byte-identical output across runs
 // and thread counts, and bad input.
 #include <gtest/gtest.h>
 
@@ -14,7 +16,10 @@ TEST(CliPlan, JsonDocumentOfDefaultModel) {
   RunResult r = runDualgrasp("plan " + model + " --gripper robotiq-2f-85 --rolls 12 --json - --rejected");
   ASSERT_EQ(r.status, 0) << r.err;
   json j = json::parse(r.out);
-  EXPECT_EQ(j["schema"], "dualgrasp.plan/1");
+  EXPECT_EQ(j["schema"], "dualgrasp.plan/2");
+  EXPECT_EQ(j["frame"], "file");
+  EXPECT_EQ(j["unit"], "mm");
+  EXPECT_EQ(j["pose_of"], "pads");
   for (const char* k : {"model", "gripper", "options", "counts", "pairs", "grasps", "rejected"}) EXPECT_TRUE(j.contains(k)) << k;
   const auto& c = j["counts"];
   for (const char* k : {"candidate_pairs", "suitable_pairs", "pairs_with_overlap", "points", "poses", "valid", "rejected"})
@@ -30,23 +35,35 @@ TEST(CliPlan, JsonDocumentOfDefaultModel) {
   for (const char* k : {"pad_off_face", "palm", "finger", "table"}) rejected_poses += c["rejected"][k].get<long>();
   EXPECT_EQ(j["rejected"].size(), size_t(rejected_poses));
   for (const auto& p : j["pairs"])
-    for (const char* k : {"faces", "set", "rank_key", "width", "overlap_area", "overlap", "points", "valid_poses"})
+    for (const char* k : {"faces", "set", "rank_key", "width", "overlap_area", "overlap", "grasp_points", "valid_poses"})
       EXPECT_TRUE(p.contains(k)) << k;
   ASSERT_FALSE(j["grasps"].empty());
   int rank = 0;
   for (const auto& g : j["grasps"]) {
     EXPECT_EQ(g["rank"], rank++);
-    for (const char* k : {"faces", "set", "point", "axis", "approach", "roll_deg", "width", "pose", "pose_file"})
+    for (const char* k : {"faces", "set", "center", "contact_i", "contact_j", "axis", "approach", "roll_deg", "width",
+                          "pose", "quality", "roll_interval_deg"})
       EXPECT_TRUE(g.contains(k)) << k;
-    // pose maps the gripper frame to the model frame: its columns are axis, y, approach, point.
+    // pose maps the gripper frame to the file frame: its columns are axis, y, approach, centre;
+    // the centre lies midway between the pad centres, which lie `width` apart along the axis.
+    const auto& M = g["pose"]["matrix"];
     for (int i = 0; i < 3; ++i) {
-      EXPECT_NEAR(g["pose"][i][0].get<double>(), g["axis"][i].get<double>(), 1e-12);
-      EXPECT_NEAR(g["pose"][i][2].get<double>(), g["approach"][i].get<double>(), 1e-12);
-      EXPECT_NEAR(g["pose"][i][3].get<double>(), g["point"][i].get<double>(), 1e-12);
+      EXPECT_NEAR(M[i][0].get<double>(), g["axis"][i].get<double>(), 1e-12);
+      EXPECT_NEAR(M[i][2].get<double>(), g["approach"][i].get<double>(), 1e-12);
+      EXPECT_NEAR(M[i][3].get<double>(), g["center"][i].get<double>(), 1e-12);
+      EXPECT_NEAR(g["pose"]["position"][i].get<double>(), g["center"][i].get<double>(), 1e-12);
+      const double ci = g["contact_i"][i].get<double>(), cj = g["contact_j"][i].get<double>();
+      EXPECT_NEAR(0.5 * (ci + cj), g["center"][i].get<double>(), 1e-9);
+      EXPECT_NEAR(cj - ci, g["width"].get<double>() * g["axis"][i].get<double>(), 1e-9);
     }
     EXPECT_LE(g["width"].get<double>(), 85.0 + 1e-9);
+    const auto& iv = g["roll_interval_deg"];
+    const double roll = g["roll_deg"].get<double>();
+    EXPECT_TRUE((roll >= iv[0].get<double>() && roll <= iv[1].get<double>()) ||
+                (roll + 360 >= iv[0].get<double>() && roll + 360 <= iv[1].get<double>()));
   }
   for (const auto& x : j["rejected"]) {
+    for (const char* k : {"center", "contact_i", "contact_j", "roll_deg", "reason"}) EXPECT_TRUE(x.contains(k)) << k;
     EXPECT_TRUE(x["features"].contains("feature"));
     EXPECT_TRUE(x["features"].contains("part"));
   }
@@ -70,7 +87,7 @@ TEST(CliPlan, CsvRowsMatchJsonGrasps) {
   json j = json::parse(readFile(js));
   std::string text = readFile(csv);
   EXPECT_EQ(size_t(std::count(text.begin(), text.end(), '\n')), j["grasps"].size() + 1);
-  EXPECT_EQ(text.rfind("rank,face_i,face_j,set,width", 0), 0u);
+  EXPECT_EQ(text.rfind("rank,thesis_rank,face_i,face_j,face_i_name,face_j_name,set,frame,unit,pose_of,width", 0), 0u);
   // The human summary names the stages.
   EXPECT_NE(r.out.find("suitable pairs (FPO)"), std::string::npos);
   EXPECT_NE(r.out.find("valid grasps"), std::string::npos);

@@ -40,6 +40,11 @@ TEST(GripperIo, ParsesAGoodFile) {
   // Round trip through JSON.
   const GripperParams r = app::parseGripperJson(app::gripperToJson(g).dump(), "x.json");
   EXPECT_EQ(r.finger_thickness, g.finger_thickness);
+  EXPECT_EQ(flangeToPad(r), flangeToPad(g));
+  // flange_to_pad: optional, converted with "unit" like every length.
+  const GripperParams f = app::parseGripperJson(replaced(kGood, "\"name\"", "\"flange_to_pad\": 120, \"unit\": \"mm\", \"name\""), "grip.json", "cm");
+  EXPECT_NEAR(f.flange_to_pad, 12.0, 1e-12);
+  EXPECT_NEAR(flangeToPad(f), 12.0, 1e-12);
 }
 
 TEST(GripperIo, BadFilesAreClearErrors) {
@@ -52,6 +57,8 @@ TEST(GripperIo, BadFilesAreClearErrors) {
   EXPECT_NE(errorOf("{\"max_opening\": ").find("not valid JSON"), std::string::npos);
   EXPECT_NE(errorOf("[1, 2]").find("one JSON object"), std::string::npos);
   EXPECT_THROW(app::readGripperFile("/nonexistent/grip.json"), Error);
+  EXPECT_NE(errorOf(replaced(kGood, "\"name\"", "\"flange_to_pad\": \"x\", \"name\"")).find("flange_to_pad"), std::string::npos);
+  EXPECT_NE(errorOf(replaced(kGood, "\"name\"", "\"flange_to_pad\": 1, \"name\"")).find("in front of the palm face"), std::string::npos);
 }
 
 TEST(GripperIo, ResolvesPresetsFilesAndDefaults) {
