@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "app/gripper_io.h"
+#include "core/error.h"
 
 namespace dg::app {
 
@@ -371,6 +372,11 @@ std::string planCsv(const PlanReportInput& in) {
   const DualModel& m = in.model;
   std::ostringstream rows;
   rows.precision(17);
+  bool finite = true;
+  auto put = [&](double v) {
+    finite = finite && std::isfinite(v);
+    rows << "," << v + 0.0;
+  };
   const std::vector<int> order = reportOrder(in);
   for (size_t k = 0; k < order.size(); ++k) {
     const Grasp& g = in.result.grasps[size_t(order[k])];
@@ -378,31 +384,37 @@ std::string planCsv(const PlanReportInput& in) {
     const FramedGrasp f = framed(in, g.pose);
     rows << k << "," << g.rank << "," << p.fi << "," << p.fj << "," << m.faces[p.fi].name << "," << m.faces[p.fj].name
          << "," << pairSetName(p.set) << "," << outputFrameName(in.output.frame) << "," << in.unit << ","
-         << poseOfName(in.output.pose_of) << "," << g.pose.width;
+         << poseOfName(in.output.pose_of);
+    put(g.pose.width);
     const Vec3 position = f.pose.topRightCorner<3, 1>();
     for (const Vec3* v : {&f.center, &f.contact_i, &f.contact_j, &f.axis, &f.approach, &position})
-      for (int c = 0; c < 3; ++c) rows << "," << (*v)[c] + 0.0;
-    const auto q = quaternionXyzw(f.pose.topLeftCorner<3, 3>());
-    for (double c : q) rows << "," << c;
-    rows << "," << g.roll_deg;
+      for (int c = 0; c < 3; ++c) put((*v)[c]);
+    for (double c : quaternionXyzw(f.pose.topLeftCorner<3, 3>())) put(c);
+    put(g.roll_deg);
     const RollInterval* ri = nullptr;
     if (size_t(g.pair) < in.analysis.intervals.size())
       ri = intervalContaining(in.analysis.intervals[size_t(g.pair)][size_t(g.point)], g.roll_deg);
-    if (ri) rows << "," << ri->start_deg + 0.0 << "," << ri->end_deg + 0.0;
-    else rows << ",,";
+    if (ri) {
+      put(ri->start_deg);
+      put(ri->end_deg);
+    } else {
+      rows << ",,";
+    }
     for (int r = 0; r < 4; ++r)
-      for (int c = 0; c < 4; ++c) rows << "," << f.pose(r, c) + 0.0;
-    for (int c = 0; c < 3; ++c) rows << "," << f.pregrasp(c, 3) + 0.0;
+      for (int c = 0; c < 4; ++c) put(f.pose(r, c));
+    for (int c = 0; c < 3; ++c) put(f.pregrasp(c, 3));
     if (size_t(order[k]) < in.analysis.quality.size()) {
       const GraspQuality& qq = in.analysis.quality[size_t(order[k])];
       for (double v : {qq.contact_area[0], qq.contact_area[1], qq.com_distance, qq.roll_free_deg, qq.roll_margin_deg,
                        qq.object_clearance, qq.table_clearance, qq.score})
-        rows << "," << v + 0.0;
+        put(v);
     } else {
       rows << ",,,,,,,,";
     }
     rows << "\n";
   }
+  // Never write an infinity or a NaN (the JSON is checked by requireFinite).
+  if (!finite) throw Error(m.source, "internal error: a non-finite number reached the CSV");
   return o.str() + rows.str();
 }
 

@@ -288,3 +288,31 @@ TEST(CliGraspOutput, ModelPrintsItsSize) {
   ASSERT_EQ(in.status, 0) << in.err;
   EXPECT_NE(in.out.find("40 x 40 x 40 in"), std::string::npos) << in.out;
 }
+
+TEST(CliGraspOutput, RankByQualityReordersTheSameGrasps) {
+  const std::string base = "plan " + kAssets + "fig1-offcentre-notch.obj --gripper robotiq-2f-85 --rolls 12 --json -";
+  RunResult t = runDualgrasp(base);
+  RunResult q = runDualgrasp(base + " --rank quality");
+  ASSERT_EQ(t.status, 0) << t.err;
+  ASSERT_EQ(q.status, 0) << q.err;
+  const json T = json::parse(t.out), Q = json::parse(q.out);
+  ASSERT_EQ(T["grasps"].size(), Q["grasps"].size());
+  ASSERT_GT(T["grasps"].size(), 2u);
+  std::vector<int> seen(T["grasps"].size(), 0);
+  double last = 2;
+  for (size_t k = 0; k < Q["grasps"].size(); ++k) {
+    const json& g = Q["grasps"][k];
+    EXPECT_EQ(g["rank"].get<size_t>(), k);
+    const int thesis = g["thesis_rank"].get<int>();
+    ++seen[size_t(thesis)];
+    // The same grasp as the thesis order's entry, quality included.
+    EXPECT_EQ(g["pose"], T["grasps"][size_t(thesis)]["pose"]);
+    const double s = g["quality"]["score"].get<double>();
+    EXPECT_LE(s, last + 1e-12);
+    EXPECT_GE(s, 0.0);
+    EXPECT_LE(s, 1.0);
+    last = s;
+  }
+  for (int n : seen) EXPECT_EQ(n, 1);
+  for (size_t k = 0; k < T["grasps"].size(); ++k) EXPECT_EQ(T["grasps"][k]["thesis_rank"].get<size_t>(), k);
+}
