@@ -107,7 +107,8 @@ const std::vector<GripperPreset>& gripperPresets() {
       r.mm = {"franka-hand", 80.0, 0.0, 45.0, 20.0, 10.0, 58.4, 60.0, 18.0, 94.4};
       r.source = "stroke 80 mm (Franka Hand datasheet); palm depth 58.4, finger length 45 "
                  "(franka_description); finger 20x10, pad 18, palm width 60 approximate; flange "
-                 "to pad centre 94.4 = flange to TCP 103.4 (franka_description) - pad 18/2";
+                 "to pad centre 94.4 = flange to TCP 103.4 (franka_description; the TCP taken at the "
+                 "fingertips, as the finger length is) - pad 18/2";
       p.push_back(r);
     }
     return p;

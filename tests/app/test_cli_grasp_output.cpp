@@ -214,6 +214,18 @@ TEST(CliGraspOutput, InchPartGetsAUnitHint) {
   EXPECT_TRUE(j["hints"].empty());
 }
 
+TEST(CliGraspOutput, PartReadInTooLargeAUnitGetsAUnitHint) {
+  // The 40 mm cube read as inches is 1016 mm wide in every direction: wider than the opening.
+  RunResult r = runDualgrasp("plan " + kAssets + "cube.obj --gripper robotiq-2f-85 --unit in --json -");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["counts"]["valid"], 0);
+  ASSERT_FALSE(j["hints"].empty());
+  const std::string first = j["hints"][0];
+  EXPECT_NE(first.find("wider than the 3.346 in opening"), std::string::npos) << first;
+  EXPECT_NE(first.find("try --unit mm"), std::string::npos) << first;
+}
+
 TEST(CliGraspOutput, CorpusPartInInchesGetsAUnitHint) {
   const std::string file = std::string(DUALGRASP_CORPUS_DIR) + "/trimesh/featuretype.STL";
   if (!std::filesystem::exists(file)) GTEST_SKIP() << "corpus not found at " << file;
