@@ -256,7 +256,8 @@ Json planJson(const PlanReportInput& in, bool with_rejected) {
                       {"pregrasp", in.output.pregrasp},
                       {"rank", rankByName(in.output.rank)},
                       {"roll_resolution_deg", RollIntervalOptions{}.resolution_deg},
-                      {"tolerances", tolerancesJson(m.tolerances)}};
+                      {"tolerances", tolerancesJson(m.tolerances)},
+                      {"input_precision", precisionJson(m)}};
   Json rej;
   for (Reason x : kReasons) rej[reasonName(x)] = count(r.counts, x);
   j["counts"] = Json{{"candidate_pairs", r.counts.candidate_pairs},

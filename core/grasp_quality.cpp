@@ -182,7 +182,7 @@ GraspQuality graspQuality(const PoseChecker& checker, const DualModel& model, co
   const Vec3 com = model.frame.toModel(model.frame.centroid_in_file);
   const Vec3 x = pose.axis.normalized();
   q.com_distance = (com - pose.center).cross(x).norm();
-  const Mat3 R = gripperRotation(pose.axis, pose.roll);
+  const Mat3 R = gripperRotation(pose);
   const GripperGeometry G = gripperGeometry(g, pose.width);
   q.object_clearance = boxObjectDistance(model, G.parts[size_t(GripperPart::palm)], R, pose.center);
   // Height above the table plane: −(q·t' − 1)/|t'| (§5.5.2's predicate as a length).
