@@ -422,6 +422,7 @@ void addBenchCommand(CLI::App& root) {
                   "Corpus folder for the default files (default: $DUALGRASP_CORPUS_DIR, else the first "
                   "shared/corpus above the executable)");
   cmd->callback([args] {
+    checkOutputPath(args->json);
     struct Input {
       std::string name, path, source;  // source: what the JSON names (generated files are removed)
     };

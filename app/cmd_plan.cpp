@@ -6,9 +6,11 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "app/commands.h"
 #include "app/gripper_io.h"
+#include "app/limits.h"
 #include "app/output.h"
 #include "app/plan_json.h"
 #include "core/error.h"
@@ -19,7 +21,8 @@ namespace dg::app {
 void addPlanCommand(CLI::App& root) {
   struct Args {
     std::string file, json, csv;
-    int rest = -1, body = -1, rolls = 36, points = 16, threads = 0;
+    std::optional<int> rest, body;
+    int rolls = 36, points = 16, threads = 0;
     double pad_fraction = 0.1;
     bool rejected = false;
     GripperChoice gripper;
@@ -38,13 +41,17 @@ void addPlanCommand(CLI::App& root) {
   cmd->add_option("--rest", a->rest, "Face id the object rests on");
   cmd->add_option("--body", a->body, "Which closed body of the file to use");
   cmd->callback([a] {
-    if (a->rolls < 1) throw Error("--rolls must be at least 1 (got " + std::to_string(a->rolls) + ")");
-    if (a->points < 1) throw Error("--points-per-pair must be at least 1 (got " + std::to_string(a->points) + ")");
-    if (a->threads < 0) throw Error("--threads must not be negative");
-    if (!(a->pad_fraction >= 0 && a->pad_fraction <= 1)) throw Error("--pad-fraction must lie in [0, 1]");
+    const OptionLimits limits;
+    requireRange("--rolls", a->rolls, 1, limits.max_rolls);
+    requireRange("--points-per-pair", a->points, 1, limits.max_points_per_pair);
+    requireRange("--threads", a->threads, 0, limits.max_threads);
+    if (!(a->pad_fraction >= 0 && a->pad_fraction <= 1)) throw Error("--pad-fraction", "must lie in [0, 1]");
     ModelOptions mo;
-    mo.rest_face = a->rest;
-    mo.body = a->body;
+    mo.rest_face = idOption("--rest", a->rest);
+    mo.body = idOption("--body", a->body);
+    checkOutputPath(a->json);
+    checkOutputPath(a->csv);
+    if (!a->json.empty() && a->json == a->csv) throw Error(a->json, "given for both --json and --csv");
     DualModel model = loadDualModel(a->file, mo);
     std::string note;
     GripperParams gripper = resolveGripper(a->gripper, model.diagonal, &note);
@@ -84,8 +91,8 @@ void addPlanCommand(CLI::App& root) {
     if (!a->json.empty()) j = planJson(in, a->rejected);
     if (!a->csv.empty()) csv = planCsv(in);
     if (!quiet_stdout) std::cout << planSummary(in);
-    if (!a->json.empty()) writeOutput(a->json, j.dump(1) + "\n");
-    if (!a->csv.empty()) writeOutput(a->csv, csv);
+    // Both files or neither.
+    writeOutputs({{a->json, a->json.empty() ? std::string() : j.dump(1) + "\n", {}}, {a->csv, csv, {}}});
   });
 }
 

@@ -5,6 +5,7 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <future>
@@ -16,6 +17,8 @@
 
 #include "app/commands.h"
 #include "app/gripper_io.h"
+#include "app/limits.h"
+#include "core/output_file.h"
 #include "core/planner.h"
 #include "render/plan_overlay.h"
 #include "core/dual_model.h"
@@ -110,6 +113,7 @@ void checkWritable(const std::string& out) {
   if (fs::is_directory(p, ec)) throw Error(out, "is a directory");
   if (!fs::is_directory(dir, ec)) throw Error(out, "directory " + dir.string() + " does not exist");
   if (::access(dir.c_str(), W_OK) != 0) throw Error(out, "directory " + dir.string() + " is not writable");
+  checkOutputTarget(out);  // no device, FIFO or symlink (core/output_file.h)
 }
 
 // The viewer's panels drawn by ImGui's OpenGL3 backend into the snapshot (--ui).
@@ -168,7 +172,8 @@ void addSnapshotCommand(CLI::App& root) {
   struct Args {
     std::string file, out, size = "1600x800", view = "both", camera;
     std::vector<std::string> highlight, backends{"egl"};
-    int rest = -1, body = -1, samples = 4, point = 0;
+    std::optional<int> rest, body;
+    int samples = 4, point = 0;
     std::optional<int> pair;
     double roll = 0;
     GripperChoice gripper;
@@ -234,8 +239,11 @@ void addSnapshotCommand(CLI::App& root) {
     if (a->file.empty()) throw Error("snapshot", "FILE is required (or --empty-scene)");
     if (!a->pair && (a->point != 0 || a->roll != 0)) throw Error("snapshot", "--point and --roll need --pair");
     ModelOptions mo;
-    mo.rest_face = a->rest;
-    mo.body = a->body;
+    mo.rest_face = idOption("--rest", a->rest);
+    mo.body = idOption("--body", a->body);
+    if (a->pair) requireRange("--pair", *a->pair, 0, OptionLimits{}.max_face_id);
+    requireRange("--point", a->point, 0, OptionLimits{}.max_face_id);
+    if (!std::isfinite(a->roll)) throw Error("--roll", "must be a finite number of degrees");
     // The model (and the plan) load on a second thread while this one starts the GL context and
     // renders a small model with the same options, so that llvmpipe compiles its shader variants
     // and the framebuffers exist before the real scene arrives: the import overlaps the start-up

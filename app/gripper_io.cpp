@@ -1,10 +1,12 @@
 #include "app/gripper_io.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "core/error.h"
+#include "core/input_file.h"
 
 namespace dg::app {
 
@@ -34,8 +36,12 @@ GripperParams parseGripperJson(const std::string& text, const std::string& sourc
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw Error(source, std::string("not valid JSON: ") + e.what());
+  } catch (const nlohmann::json::exception& e) {
+    // out_of_range (a number like 1e400) as well as parse_error; without the library's tag.
+    std::string what = e.what();
+    if (const auto p = what.find("] "); what.rfind("[json.exception", 0) == 0 && p != std::string::npos)
+      what = what.substr(p + 2);
+    throw Error(source, "not valid JSON: " + what);
   }
   if (!j.is_object()) throw Error(source, "a gripper file must hold one JSON object");
   GripperParams g;
@@ -52,6 +58,8 @@ GripperParams parseGripperJson(const std::string& text, const std::string& sourc
     if (!v.is_number())
       throw Error(source, std::string("gripper key '") + key.key + "' must be a number");
     g.*(key.member) = v.get<double>();
+    if (!std::isfinite(g.*(key.member)))
+      throw Error(source, std::string("gripper key '") + key.key + "' must be a finite number");
   }
   if (j.contains("name")) {
     if (!j["name"].is_string()) throw Error(source, "gripper key 'name' must be a string");
@@ -74,14 +82,8 @@ GripperParams parseGripperJson(const std::string& text, const std::string& sourc
 }
 
 GripperParams readGripperFile(const std::string& path, const std::string& mesh_unit) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw Error(path, "gripper file not found");
-  if (std::filesystem::is_directory(path, ec)) throw Error(path, "is a directory, not a gripper file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path, "cannot open gripper file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parseGripperJson(ss.str(), path, mesh_unit);
+  // A regular file of bounded size: a FIFO or /dev/zero behind the name is refused unread.
+  return parseGripperJson(readRegularFile(path, kMaxGripperFileBytes, "gripper file"), path, mesh_unit);
 }
 
 GripperParams resolveGripper(const GripperChoice& choice, double diagonal, std::string* note) {

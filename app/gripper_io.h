@@ -1,6 +1,7 @@
 #pragma once
 // Gripper parameters from the command line (DESIGN.md, The gripper): a JSON file, a named
 // preset of a real gripper, or defaults that scale with the object. JSON lives here, not in core.
+#include <cstdint>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -27,7 +28,12 @@ void addGripperOptions(CLI::App& cmd, GripperChoice& choice);
 GripperParams parseGripperJson(const std::string& text, const std::string& source,
                                const std::string& mesh_unit = "mm");
 
-// Reads and parses a gripper file (dg::Error naming the file when missing or unreadable).
+// Gripper files are a few hundred bytes; anything above this is refused unread.
+inline constexpr std::uintmax_t kMaxGripperFileBytes = 64 * 1024;
+
+// Reads and parses a gripper file: a regular file (a device, FIFO or socket, also behind a
+// symlink, is refused without being read) of at most kMaxGripperFileBytes. dg::Error naming the
+// file when missing, not regular, too large or unreadable, and for every parseGripperJson error.
 GripperParams readGripperFile(const std::string& path, const std::string& mesh_unit = "mm");
 
 // The gripper for `choice`: a preset when the name is one, otherwise a file; with nothing

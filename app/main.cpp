@@ -1,6 +1,7 @@
 // dualgrasp: parallel-jaw grasp synthesis in the dual space of a polyhedral object.
 #include <cstdio>
 #include <exception>
+#include <new>
 
 #include "app/commands.h"
 #include "core/error.h"
@@ -18,13 +19,24 @@ int main(int argc, char** argv) {
   dg::app::addFiguresCommand(root);
   try {
     root.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::CallForHelp& e) {
     return root.exit(e);
-  } catch (const dg::Error& e) {
-    std::fprintf(stderr, "dualgrasp: %s\n", e.what());
+  } catch (const CLI::CallForAllHelp& e) {
+    return root.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return root.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // One line, like every other refusal (CLI11 would add a second pointing at --help).
+    std::fprintf(stderr, "dualgrasp: %s (see --help)\n", dg::oneLine(e.what()).c_str());
     return 1;
+  } catch (const dg::Error& e) {
+    std::fprintf(stderr, "dualgrasp: %s\n", dg::oneLine(e.what()).c_str());
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "dualgrasp: out of memory\n");
+    return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "dualgrasp: internal error: %s\n", e.what());
+    std::fprintf(stderr, "dualgrasp: internal error: %s\n", dg::oneLine(e.what()).c_str());
     return 2;
   }
   return 0;

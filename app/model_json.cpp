@@ -32,7 +32,10 @@ Json frameJson(const ModelFrame& f) {
               {"centroid_in_file", vec(f.centroid_in_file)}};
 }
 
-Json modelJson(const DualModel& m) {
+namespace {
+
+// Every member of the document before "faces", in order.
+Json headerJson(const DualModel& m) {
   Json j;
   j["schema"] = "dualgrasp.model/1";
   j["source"] = m.source;
@@ -47,40 +50,125 @@ Json modelJson(const DualModel& m) {
   j["volume"] = m.volume;
   j["degenerate_triangles"] = m.degenerate_triangles;
   j["dropped_boundary_points"] = m.dropped_boundary_points;
-  Json faces = Json::array();
-  for (size_t i = 0; i < m.faces.size(); ++i) {
-    const Face& f = m.faces[i];
-    faces.push_back(Json{{"id", i},
-                         {"name", f.name},
-                         {"dual", vec(f.dual)},
-                         {"sign", f.sign},
-                         {"normal", vec(f.normal)},
-                         {"offset", f.offset},
-                         {"area", f.area},
-                         {"loops", f.loops},
-                         {"neighbors", f.neighbors},
-                         {"on_hull", f.on_hull}});
+  return j;
+}
+
+Json faceJson(const DualModel& m, size_t i) {
+  const Face& f = m.faces[i];
+  return Json{{"id", i},           {"name", f.name},       {"dual", vec(f.dual)},
+              {"sign", f.sign},    {"normal", vec(f.normal)}, {"offset", f.offset},
+              {"area", f.area},    {"loops", f.loops},     {"neighbors", f.neighbors},
+              {"on_hull", f.on_hull}};
+}
+
+Json vertexJson(const DualModel& m, size_t i) {
+  return Json{{"id", i}, {"position", vec(m.vertices[i].position)}, {"faces", m.vertices[i].faces}};
+}
+
+Json edgeJson(const Edge& e) { return Json{{"vertices", e.vertices}, {"faces", e.faces}, {"convex", e.convex}}; }
+
+Json hullFacetJson(const HullFacet& h) {
+  return Json{{"dual", vec(h.dual)}, {"face", h.face >= 0 ? Json(h.face) : Json(nullptr)}, {"faces", h.faces}, {"area", h.area}};
+}
+
+// `j` as dump(1) writes it when nested `level` deep: continuation lines indented by `level`.
+void putNested(std::ostream& out, const Json& j, int level, std::string& scratch) {
+  scratch = j.dump(1, ' ', false, Json::error_handler_t::replace);  // a file name need not be UTF-8
+  const std::string pad(size_t(level), ' ');
+  size_t start = 0;
+  for (size_t nl = scratch.find('\n'); nl != std::string::npos; nl = scratch.find('\n', start)) {
+    out.write(scratch.data() + start, std::streamsize(nl + 1 - start));
+    out << pad;
+    start = nl + 1;
   }
+  out.write(scratch.data() + start, std::streamsize(scratch.size() - start));
+}
+
+// A member "key": [ ... ] of the top-level object, elements made one at a time.
+template <class Make>
+void putArray(std::ostream& out, const char* key, size_t n, int level, const std::string& source, Make make,
+              std::string& scratch) {
+  const std::string pad(size_t(level), ' ');
+  out << pad << '"' << key << "\": ";
+  if (n == 0) {
+    out << "[]";
+    return;
+  }
+  out << "[\n";
+  for (size_t i = 0; i < n; ++i) {
+    const Json e = make(i);
+    requireFinite(e, source);
+    out << pad << ' ';
+    putNested(out, e, level + 1, scratch);
+    out << (i + 1 < n ? ",\n" : "\n");
+  }
+  out << pad << ']';
+}
+
+void requireFiniteVec(const Vec3& v, const std::string& what) {
+  if (!v.allFinite()) throw Error(what, "internal error: a non-finite number reached the output");
+}
+
+}  // namespace
+
+Json modelJson(const DualModel& m) {
+  Json j = headerJson(m);
+  Json faces = Json::array();
+  for (size_t i = 0; i < m.faces.size(); ++i) faces.push_back(faceJson(m, i));
   j["faces"] = std::move(faces);
   Json verts = Json::array();
-  for (size_t i = 0; i < m.vertices.size(); ++i)
-    verts.push_back(Json{{"id", i}, {"position", vec(m.vertices[i].position)}, {"faces", m.vertices[i].faces}});
+  for (size_t i = 0; i < m.vertices.size(); ++i) verts.push_back(vertexJson(m, i));
   j["vertices"] = std::move(verts);
   Json edges = Json::array();
-  for (const Edge& e : m.edges)
-    edges.push_back(Json{{"vertices", e.vertices}, {"faces", e.faces}, {"convex", e.convex}});
+  for (const Edge& e : m.edges) edges.push_back(edgeJson(e));
   j["edges"] = std::move(edges);
   Json hull = Json::array();
-  for (const HullFacet& h : m.hull)
-    hull.push_back(Json{{"dual", vec(h.dual)},
-                        {"face", h.face >= 0 ? Json(h.face) : Json(nullptr)},
-                        {"faces", h.faces},
-                        {"area", h.area}});
+  for (const HullFacet& h : m.hull) hull.push_back(hullFacetJson(h));
   j["hull"] = Json{{"faces", std::move(hull)},
                    {"rest_facet", m.rest_hull_facet},
                    {"source", m.hull_from_faces ? "faces" : "qhull"}};
   requireFinite(j, m.source);
   return j;
+}
+
+void requireFiniteModel(const DualModel& m) {
+  const std::string& w = m.source;
+  requireFinite(headerJson(m), w);
+  for (const Face& f : m.faces) {
+    requireFiniteVec(f.normal, w);
+    requireFiniteVec(f.dual, w);
+    if (!std::isfinite(f.offset) || !std::isfinite(f.area)) requireFiniteVec(Vec3::Constant(NAN), w);
+  }
+  for (const Vertex& v : m.vertices) requireFiniteVec(v.position, w);
+  for (const HullFacet& h : m.hull) {
+    requireFiniteVec(h.dual, w);
+    if (!std::isfinite(h.area)) requireFiniteVec(Vec3::Constant(NAN), w);
+  }
+}
+
+void writeModelJson(std::ostream& out, const DualModel& m, const ModelJsonOptions& options) {
+  std::string scratch;
+  // The header's members, each as dump(1) would place it inside the top-level object.
+  const Json header = headerJson(m);
+  requireFinite(header, m.source);
+  out << "{\n";
+  for (auto it = header.begin(); it != header.end(); ++it) {
+    out << ' ' << Json(it.key()).dump() << ": ";
+    putNested(out, it.value(), 1, scratch);
+    out << ",\n";
+  }
+  putArray(out, "faces", m.faces.size(), 1, m.source, [&](size_t i) { return faceJson(m, i); }, scratch);
+  out << ",\n";
+  if (options.vertex_lists) {
+    putArray(out, "vertices", m.vertices.size(), 1, m.source, [&](size_t i) { return vertexJson(m, i); }, scratch);
+    out << ",\n";
+    putArray(out, "edges", m.edges.size(), 1, m.source, [&](size_t i) { return edgeJson(m.edges[i]); }, scratch);
+    out << ",\n";
+  }
+  out << " \"hull\": {\n";
+  putArray(out, "faces", m.hull.size(), 2, m.source, [&](size_t i) { return hullFacetJson(m.hull[i]); }, scratch);
+  out << ",\n  \"rest_facet\": " << Json(m.rest_hull_facet).dump() << ",\n  \"source\": \""
+      << (m.hull_from_faces ? "faces" : "qhull") << "\"\n }\n}\n";
 }
 
 void requireFinite(const Json& j, const std::string& what) {

@@ -21,6 +21,7 @@
 
 #include "app/gripper_io.h"
 #include "core/error.h"
+#include "core/output_file.h"
 #include "render/ids.h"
 #include "render/image.h"
 #include "render/model_scene.h"
@@ -56,19 +57,11 @@ Viewer* self(GLFWwindow* w) { return static_cast<Viewer*>(glfwGetWindowUserPoint
 
 void writeIds(const std::string& path, const render::IdImage& ids) {
   // "DGID", width, height (int32 little endian), then one uint32 per pixel, top row first.
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) throw Error(path, "cannot write the ID image");
-    out.write("DGID", 4);
-    const std::int32_t wh[2] = {ids.width, ids.height};
-    out.write(reinterpret_cast<const char*>(wh), sizeof wh);
-    out.write(reinterpret_cast<const char*>(ids.ids.data()), std::streamsize(ids.ids.size() * 4));
-    if (!out) throw Error(path, "writing the ID image failed");
-  }
-  std::error_code ec;
-  fs::rename(tmp, path, ec);
-  if (ec) throw Error(path, ec.message());
+  std::string bytes = "DGID";
+  const std::int32_t wh[2] = {ids.width, ids.height};
+  bytes.append(reinterpret_cast<const char*>(wh), sizeof wh);
+  bytes.append(reinterpret_cast<const char*>(ids.ids.data()), ids.ids.size() * 4);
+  writeFilesTogether({OutputFile{path, std::move(bytes), {}}});  // regular files only, whole or not at all
 }
 
 }  // namespace

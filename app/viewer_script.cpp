@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/input_file.h"
 
 namespace dg::app {
 
@@ -87,11 +88,7 @@ std::vector<ScriptCommand> parseScript(const std::string& text, const std::strin
 }
 
 std::vector<ScriptCommand> readScript(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(path, "cannot read the script");
-  std::stringstream b;
-  b << in.rdbuf();
-  return parseScript(b.str(), path);
+  return parseScript(readRegularFile(path, kMaxScriptBytes, "script"), path);
 }
 
 int scriptInt(const ScriptCommand& c, size_t arg) {

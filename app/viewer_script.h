@@ -13,6 +13,7 @@
 // (frames: drawn while it loaded; faces: of the model shown after it).
 // A line starting with "!" expects its command to fail (e.g. "! open missing.obj"). Blank lines
 // and lines starting with "#" are skipped.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -31,7 +32,10 @@ struct ScriptCommand {
 // wrong number of arguments, so a bad script fails before the window opens.
 std::vector<ScriptCommand> parseScript(const std::string& text, const std::string& source);
 
-// Reads and parses a script file (dg::Error naming the file when unreadable).
+inline constexpr std::uintmax_t kMaxScriptBytes = 1 << 20;
+
+// Reads and parses a script file: a regular file of at most kMaxScriptBytes (dg::Error naming
+// the file when missing, not regular, too large or unreadable).
 std::vector<ScriptCommand> readScript(const std::string& path);
 
 // Parses an integer / a finite number argument; throws dg::Error("line N", ...) otherwise.

@@ -9,6 +9,8 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/input_file.h"
+#include "core/output_file.h"
 #include "render/ids.h"
 
 namespace dg::app {
@@ -162,11 +164,14 @@ std::optional<render::RotationMode> parseRotationMode(const std::string& text) {
 
 ViewerSettings loadSettings(const std::string& path) {
   if (path.empty()) return {};
-  std::ifstream in(path);
-  if (!in) return {};
-  std::stringstream b;
-  b << in.rdbuf();
-  return parseSettings(b.str());
+  // A missing, odd (FIFO, device) or oversized settings file is no settings file.
+  std::string text;
+  try {
+    text = readRegularFile(path, 1 << 20, "settings file");
+  } catch (const Error&) {
+    return {};
+  }
+  return parseSettings(text);
 }
 
 void saveSettings(const std::string& path, const ViewerSettings& s) {
@@ -174,15 +179,7 @@ void saveSettings(const std::string& path, const ViewerSettings& s) {
   if (path.empty()) return;
   std::error_code ec;
   fs::create_directories(fs::path(path).parent_path(), ec);
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw Error(path, "cannot write the settings file");
-    out << formatSettings(s);
-    if (!out) throw Error(path, "writing the settings file failed");
-  }
-  fs::rename(tmp, path, ec);
-  if (ec) throw Error(path, "cannot replace the settings file: " + ec.message());
+  writeFilesTogether({OutputFile{path, formatSettings(s), {}}});  // regular files only, whole or not at all
 }
 
 void addRecent(ViewerSettings& s, const std::string& path) {

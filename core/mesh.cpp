@@ -18,6 +18,8 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/import_guard.h"
+#include "core/self_intersection.h"
 
 namespace dg {
 namespace {
@@ -252,6 +254,7 @@ double signedVolume(const TriangleMesh& mesh) {
 }
 
 TriangleMesh importMesh(const std::string& path) {
+  checkImportInput(path);  // size, declared counts, glTF depth and references, before assimp
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
   if (ec || !fs::exists(st)) throw Error(path, "no such file");
@@ -451,6 +454,7 @@ LoadedMesh prepareMesh(const TriangleMesh& raw, const std::string& source,
     for (int h = 0; h < nh; ++h) tri[h / 3][h % 3] = vertexOf[h];
   }
 
+  requireNoSelfIntersection({pos, tri}, source);  // every body: the model assumes simple polyhedra
   // 5. Bodies: triangles connected across edges.
   std::vector<int> bodyOf(nt, -1);
   std::vector<int> bodyFirst;  // first triangle of each body (discovery order)

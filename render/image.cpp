@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "core/error.h"
+#include "core/output_file.h"
 
 namespace dg::render {
 
@@ -40,30 +41,9 @@ std::vector<std::uint8_t> encodePng(const Image& image) {
 }
 
 void writePng(const std::string& path, const Image& image) {
-  namespace fs = std::filesystem;
   const std::vector<std::uint8_t> bytes = encodePng(image);
-  fs::path target(path);
-  fs::path dir = target.parent_path().empty() ? fs::path(".") : target.parent_path();
-  std::error_code ec;
-  if (fs::is_directory(target, ec)) throw Error(path, "is a directory");
-  if (!fs::is_directory(dir, ec)) throw Error(path, "directory " + dir.string() + " does not exist");
-  // Temporary name beside the target, unique per process, so rename() is atomic on one
-  // filesystem.
-  fs::path tmp = dir / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()));
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) throw Error(path, std::string("cannot write: ") + std::strerror(errno));
-  bool ok = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
-  ok = (std::fflush(f) == 0) && ok;
-  ok = (std::fclose(f) == 0) && ok;
-  if (!ok) {
-    std::remove(tmp.c_str());
-    throw Error(path, "write failed (disk full?)");
-  }
-  if (std::rename(tmp.c_str(), target.c_str()) != 0) {
-    int e = errno;
-    std::remove(tmp.c_str());
-    throw Error(path, std::string("cannot rename the temporary file onto it: ") + std::strerror(e));
-  }
+  // Regular files only, temporary beside the target then renamed (core/output_file.h).
+  writeFilesTogether({OutputFile{path, std::string(bytes.begin(), bytes.end()), {}}});
 }
 
 }  // namespace dg::render

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages DualGrasp builds and tests with (only those missing).
+# Installs the Debian 12 packages DualGrasp builds and tests with (only those missing);
+# with --fuzz, only what the fuzz targets need (clang-14 and its libFuzzer runtime).
 set -euo pipefail
 pkgs=(
   build-essential cmake pkg-config
@@ -10,6 +11,10 @@ pkgs=(
   # test-only: oracles and the virtual display
   libfcl-dev qhull-bin python3 xvfb xauth
 )
+if [ "${1:-}" = --fuzz ]; then
+  pkgs=(build-essential cmake clang-14 libclang-rt-14-dev libeigen3-dev libassimp-dev libqhull-dev libboost-dev
+        libcli11-dev nlohmann-json3-dev)
+fi
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,0 +1,33 @@
+#pragma once
+// Self-intersection of a closed triangle surface: the dual model assumes a simple polyhedron,
+// so a surface that passes through itself (a vertex pushed through the opposite face, two
+// overlapping boxes in one shell) must be refused, not modelled.
+#include <optional>
+
+#include "core/dual_space.h"
+#include "core/mesh.h"
+
+namespace dg {
+
+struct SelfIntersection {
+  int triangle_a = -1, triangle_b = -1;  // indices into mesh.triangles, triangle_a < triangle_b
+  Vec3 point = Vec3::Zero();             // a point of their intersection (approximate, file frame)
+};
+
+// Finds a pair of triangles that meet anywhere other than in the vertices and edge they share.
+// The decision is exact (orientation predicates with exact fallback on the double coordinates):
+// triangles sharing an edge intersect only when folded onto each other (coplanar, on the same
+// side); triangles sharing a vertex only when one's opposite edge meets the other; vertices at
+// the same position count as shared, so a surface that touches itself at a single vertex (a
+// pinched vertex split by prepareMesh) is not an intersection, but touching along a segment or
+// at a vertex lying on another triangle is. Among all intersecting pairs the smallest
+// (triangle_a, triangle_b) is returned, so the answer does not depend on the thread count.
+// Candidates come from a bounding-volume hierarchy: O(n log n) for a mesh of evenly sized
+// triangles.
+std::optional<SelfIntersection> findSelfIntersection(const TriangleMesh& mesh);
+
+// Throws dg::Error(source, "the surface intersects itself at (x, y, z) ...") when
+// findSelfIntersection finds a pair.
+void requireNoSelfIntersection(const TriangleMesh& mesh, const std::string& source);
+
+}  // namespace dg

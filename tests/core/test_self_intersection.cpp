@@ -1,0 +1,135 @@
+// Self-intersection: the exact triangle-pair rules (shared vertex, shared edge, touching,
+// coplanar), agreement with a brute-force search on random soups, and the refusal in prepareMesh.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <random>
+
+#include "core/error.h"
+#include "core/self_intersection.h"
+#include "mesh_factory.h"
+
+using namespace dg;
+using dg::test::box;
+
+namespace {
+
+TriangleMesh soup(std::vector<Vec3> p, std::vector<std::array<int, 3>> t) { return TriangleMesh{std::move(p), std::move(t)}; }
+
+TriangleMesh merged(TriangleMesh a, const TriangleMesh& b) {
+  const int base = int(a.positions.size());
+  a.positions.insert(a.positions.end(), b.positions.begin(), b.positions.end());
+  for (auto t : b.triangles) a.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+  return a;
+}
+
+// UV sphere, closed, about 2·rings·segments triangles.
+TriangleMesh sphere(int rings, int segments) {
+  TriangleMesh m;
+  m.positions.push_back(Vec3(0, 0, 1));
+  for (int r = 1; r < rings; ++r)
+    for (int s = 0; s < segments; ++s) {
+      const double th = M_PI * r / rings, ph = 2 * M_PI * s / segments;
+      m.positions.push_back(Vec3(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)));
+    }
+  m.positions.push_back(Vec3(0, 0, -1));
+  const int south = int(m.positions.size()) - 1;
+  auto at = [&](int r, int s) { return 1 + (r - 1) * segments + (s % segments); };
+  for (int s = 0; s < segments; ++s) m.triangles.push_back({0, at(1, s), at(1, s + 1)});
+  for (int r = 1; r + 1 < rings; ++r)
+    for (int s = 0; s < segments; ++s) {
+      m.triangles.push_back({at(r, s), at(r + 1, s), at(r + 1, s + 1)});
+      m.triangles.push_back({at(r, s), at(r + 1, s + 1), at(r, s + 1)});
+    }
+  for (int s = 0; s < segments; ++s) m.triangles.push_back({south, at(rings - 1, s + 1), at(rings - 1, s)});
+  return m;
+}
+
+}  // namespace
+
+TEST(SelfIntersection, ClosedSolidsHaveNone) {
+  EXPECT_FALSE(findSelfIntersection(box(Vec3(0, 0, 0), Vec3(1, 2, 3))));
+  EXPECT_FALSE(findSelfIntersection(sphere(40, 60)));
+  std::mt19937 rng(5);
+  for (int i = 0; i < 10; ++i) EXPECT_FALSE(findSelfIntersection(dg::test::randomConvex(rng, 200)));
+}
+
+TEST(SelfIntersection, PairRules) {
+  // Two triangles sharing edge 0-1, folded onto each other (coplanar, same side) or not.
+  const std::vector<Vec3> p = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0.5, 1, 0), Vec3(0.5, 0.5, 0), Vec3(0.5, -1, 0),
+                               Vec3(0.5, 1, 1e-300)};
+  EXPECT_TRUE(findSelfIntersection(soup(p, {{0, 1, 2}, {1, 0, 3}})));   // folded
+  EXPECT_FALSE(findSelfIntersection(soup(p, {{0, 1, 2}, {1, 0, 4}})));  // flat, opposite sides
+  // Nearly folded but not coplanar (1e-300 off the plane): they meet only in the edge.
+  EXPECT_FALSE(findSelfIntersection(soup(p, {{0, 1, 2}, {1, 0, 5}})));
+  // Sharing one vertex: coplanar and overlapping, or apart.
+  const std::vector<Vec3> q = {Vec3(0, 0, 0), Vec3(2, 0, 0), Vec3(0, 2, 0), Vec3(1, 1, 0), Vec3(2, 1, 0),
+                               Vec3(-1, -1, 0), Vec3(-2, 0, 0), Vec3(1, 0.2, -1), Vec3(1, 0.2, 1)};
+  EXPECT_TRUE(findSelfIntersection(soup(q, {{0, 1, 2}, {0, 3, 4}})));
+  EXPECT_FALSE(findSelfIntersection(soup(q, {{0, 1, 2}, {0, 5, 6}})));
+  // Sharing a vertex and crossing (the far edge 7-8 pierces the first triangle).
+  EXPECT_TRUE(findSelfIntersection(soup(q, {{0, 1, 2}, {0, 7, 8}})));
+  // Sharing nothing: a triangle whose corner lies exactly on another's edge touches it.
+  const std::vector<Vec3> r = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0.25, 0, 0), Vec3(0.25, -1, 1),
+                               Vec3(0.25, -1, -1), Vec3(0.25, -1e-17, 0)};
+  EXPECT_TRUE(findSelfIntersection(soup(r, {{0, 1, 2}, {3, 4, 5}})));
+  // The same with the corner a hair outside: no contact (floating point alone cannot tell).
+  EXPECT_FALSE(findSelfIntersection(soup(r, {{0, 1, 2}, {6, 4, 5}})));
+  // Same position, different ids: a shared vertex (a split pinched vertex), not a contact.
+  const std::vector<Vec3> s = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 0), Vec3(-1, 0, 0), Vec3(0, 0, 1)};
+  EXPECT_FALSE(findSelfIntersection(soup(s, {{0, 1, 2}, {3, 4, 5}})));
+}
+
+// Brute force with the same rules on random soups of small triangles.
+TEST(SelfIntersection, MatchesBruteForceOnRandomSoups) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0, 1), d(-0.15, 0.15);
+  for (int trial = 0; trial < 30; ++trial) {
+    TriangleMesh m;
+    const int n = 60;
+    for (int i = 0; i < n; ++i) {
+      const Vec3 c(u(rng), u(rng), u(rng));
+      for (int k = 0; k < 3; ++k) m.positions.push_back(c + Vec3(d(rng), d(rng), d(rng)));
+      m.triangles.push_back({3 * i, 3 * i + 1, 3 * i + 2});
+    }
+    const auto fast = findSelfIntersection(m);
+    std::optional<std::pair<int, int>> brute;
+    for (int i = 0; i < n && !brute; ++i)
+      for (int j = i + 1; j < n && !brute; ++j)
+        if (findSelfIntersection(soup(m.positions, {m.triangles[size_t(i)], m.triangles[size_t(j)]}))) brute = {i, j};
+    ASSERT_EQ(bool(fast), bool(brute)) << trial;
+    if (fast) {
+      EXPECT_EQ(fast->triangle_a, brute->first);
+      EXPECT_EQ(fast->triangle_b, brute->second);
+    }
+  }
+}
+
+TEST(SelfIntersection, PrepareMeshRefusesWithThePlace) {
+  // A box's corner pushed through the opposite face.
+  TriangleMesh pushed = box(Vec3(0, 0, 0), Vec3(1, 1, 1));
+  for (Vec3& v : pushed.positions)
+    if (v == Vec3(1, 1, 1)) v = Vec3(0.4, 0.4, -0.5);
+  try {
+    prepareMesh(pushed, "pushed.obj");
+    ADD_FAILURE() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("pushed.obj: the surface intersects itself near ("), std::string::npos) << e.what();
+  }
+  // Two overlapping boxes in one file; two boxes resting on each other without shared vertices.
+  EXPECT_THROW(prepareMesh(merged(box(Vec3(0, 0, 0), Vec3(2, 2, 2)), box(Vec3(1, 1, 1), Vec3(3, 3, 3))), "two"), Error);
+  EXPECT_THROW(prepareMesh(merged(box(Vec3(0, 0, 0), Vec3(2, 2, 2)), box(Vec3(0.5, 2, 0.5), Vec3(1.5, 3, 1.5))), "stacked"),
+               Error);
+  // Touching at one corner: two bodies, accepted; a box inside a larger one: accepted.
+  EXPECT_EQ(prepareMesh(merged(box(Vec3(0, 0, 0), Vec3(1, 1, 1)), box(Vec3(1, 1, 1), Vec3(2, 2, 2))), "kiss").bodies.size(), 2u);
+  EXPECT_EQ(prepareMesh(merged(box(Vec3(0, 0, 0), Vec3(3, 3, 3)), box(Vec3(1, 1, 1), Vec3(2, 2, 2))), "nested").bodies.size(), 2u);
+}
+
+// The cost on a large mesh, printed (the README and BENCHMARKS quote it).
+TEST(SelfIntersection, MillionTriangleSphere) {
+  const TriangleMesh m = sphere(500, 1000);  // ~1 M triangles
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_FALSE(findSelfIntersection(m));
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("self-intersection test of %zu triangles: %.3f s\n", m.triangles.size(), s);
+}
