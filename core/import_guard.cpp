@@ -214,8 +214,11 @@ int plyTypeSize(const std::string& t) {
 }
 
 void checkPly(const std::string& path, const std::string& data) {
+  if (data.rfind("ply", 0) != 0) return;  // the importer says what is wrong
+  // assimp's PLY reader can loop forever on a header it does not understand: only a header of
+  // known lines, ended by end_header, reaches it.
   const std::size_t header_end = data.find("end_header");
-  if (data.rfind("ply", 0) != 0 || header_end == std::string::npos) return;  // the importer says what is wrong
+  if (header_end == std::string::npos) throw Error(path, "PLY header has no end_header line");
   std::size_t body = data.find('\n', header_end);
   body = body == std::string::npos ? data.size() : body + 1;
   std::istringstream header(data.substr(0, header_end));
@@ -235,7 +238,8 @@ void checkPly(const std::string& path, const std::string& data) {
         throw Error(path, "PLY element '" + e.name + "' has an invalid count '" + count + "'");
       e.count = std::stoull(count);
       elements.push_back(e);
-    } else if (word == "property" && !elements.empty()) {
+    } else if (word == "property") {
+      if (elements.empty()) throw Error(path, "PLY property before any element");
       std::string type, a, b;
       f >> type;
       PlyProperty p;
@@ -249,11 +253,14 @@ void checkPly(const std::string& path, const std::string& data) {
         if (p.size == 0) throw Error(path, "PLY property of unknown type '" + type + "'");
       }
       elements.back().props.push_back(p);
+    } else if (!word.empty() && word != "ply" && word != "comment" && word != "obj_info") {
+      throw Error(path, "PLY header line '" + line.substr(0, 40) + "' not understood");
     }
   }
+  if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
+    throw Error(path, "PLY format '" + format + "' unknown (ascii, binary_little_endian, binary_big_endian)");
   const bool ascii = format == "ascii";
   const bool big = format == "binary_big_endian";
-  if (!ascii && !big && format != "binary_little_endian") return;
   // Every instance takes at least this many bytes: declared counts must fit in the body.
   const std::uint64_t available = data.size() - body;
   long double needed = 0;
@@ -343,7 +350,8 @@ void checkOff(const std::string& path, std::uintmax_t size) {
   std::string line, tokens;
   // The counts follow the keyword (maybe on its line) after '#' comments.
   std::vector<std::string> words;
-  while (words.size() < 4 && std::getline(in, line)) {
+  auto need = [&] { return !words.empty() && words[0].find("OFF") != std::string::npos ? 4u : 3u; };
+  while ((words.empty() || words.size() < need()) && std::getline(in, line)) {
     const auto hash = line.find('#');
     if (hash != std::string::npos) line.erase(hash);
     std::istringstream f(line);
@@ -363,6 +371,21 @@ void checkOff(const std::string& path, std::uintmax_t size) {
   if (6 * v + 2 * f > (long double)size)
     throw Error(path, "OFF header declares " + words[k] + " vertices and " + words[k + 1] +
                           " faces, more than the file's " + std::to_string(size) + " bytes can hold");
+  // One vertex, then one face, per line: a face of no vertices is refused (as assimp's PLY
+  // path cannot take it; the OFF path would drop it silently).
+  if (words.size() > k + 3) return;  // data on the header line: an unusual layout, left to the importer
+  std::uint64_t seen = 0;
+  const auto nv = std::uint64_t(v), nf = std::uint64_t(f);
+  while (seen < nv + nf && std::getline(in, line)) {
+    const auto hash = line.find('#');
+    if (hash != std::string::npos) line.erase(hash);
+    std::istringstream fields(line);
+    std::string first;
+    if (!(fields >> first)) continue;
+    if (seen >= nv && first == "0")
+      throw Error(path, "OFF face " + std::to_string(seen - nv) + " has no vertex indices");
+    ++seen;
+  }
 }
 
 // ---- OBJ ----

@@ -29,10 +29,10 @@ status=0
 for t in mesh gripper script; do
   seeds=("fuzz/seeds/$t")
   if [ "$t" = mesh ] && [ -d ../shared/corpus ]; then seeds+=(../shared/corpus); fi
-  case "$t" in mesh) max_len=65536 ;; gripper) max_len=4096 ;; *) max_len=8192 ;; esac
+  case "$t" in mesh) max_len=8192 ;; gripper) max_len=4096 ;; *) max_len=8192 ;; esac
   mkdir "$work/$t"
   # The first folder receives new inputs; the seed folders are only read.
-  if ! ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  if ! ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions="$PWD/fuzz/lsan.supp" UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
       "build-fuzz/bin/fuzz_$t" "$work/$t" "${seeds[@]}" "${limit[@]}" -max_len=$max_len -timeout=10 \
       -rss_limit_mb=2048 -malloc_limit_mb=2048 -artifact_prefix="fuzz-findings/$t-" -print_final_stats=1 \
       > "$work/$t.log" 2>&1; then

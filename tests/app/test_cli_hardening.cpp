@@ -348,3 +348,21 @@ TEST(Hardening, DISABLED_UnitCubeFarFromTheOriginLoads) {
   RunResult r = runDualgrasp("model " + file);
   EXPECT_EQ(r.status, 0) << r.err;
 }
+
+// Every input the fuzzers found a fault with (tests/data/fuzz/, README of that folder): refused
+// promptly with one line, nothing written.
+TEST(Hardening, FuzzFindingsAreRefusedCleanly) {
+  TempDir dir;
+  const fs::path findings = fs::path(DUALGRASP_SOURCE_DIR) / "tests" / "data" / "fuzz";
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(findings)) {
+    if (e.path().extension() == ".md") continue;
+    SCOPED_TRACE(e.path());
+    ++n;
+    const auto t0 = std::chrono::steady_clock::now();
+    RunResult r = runDualgrasp("model " + e.path().string() + " --json " + (dir.path / "o.json").string(), 30);
+    EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(20));
+    expectRefused(r, e.path().string(), "", dir.path / "o.json");
+  }
+  EXPECT_GE(n, 2);
+}

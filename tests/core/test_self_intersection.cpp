@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <filesystem>
 #include <random>
 
 #include "core/error.h"
@@ -132,4 +133,26 @@ TEST(SelfIntersection, MillionTriangleSphere) {
   EXPECT_FALSE(findSelfIntersection(m));
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("self-intersection test of %zu triangles: %.3f s\n", m.triangles.size(), s);
+}
+
+// Cost against the import on the biggest corpus meshes, printed; the test is not slower than
+// the import (a loose bound, as timings on a shared machine vary).
+TEST(SelfIntersection, CostAgainstImportOnTheCorpus) {
+  const std::string corpus = DUALGRASP_CORPUS_DIR;
+  if (!std::filesystem::exists(corpus)) GTEST_SKIP() << "no corpus at " << corpus;
+  using clock = std::chrono::steady_clock;
+  for (const char* f : {"trimesh/ADIS16480.STL", "common-3d-test-models/rocker-arm.obj", "trimesh/bunny.ply",
+                        "trimesh/box.STL", "libigl-tutorial-data/fandisk.off"}) {
+    const std::string path = corpus + "/" + f;
+    if (!std::filesystem::exists(path)) continue;
+    auto t0 = clock::now();
+    const TriangleMesh raw = importMesh(path);
+    const double import_s = std::chrono::duration<double>(clock::now() - t0).count();
+    t0 = clock::now();
+    const auto hit = findSelfIntersection(raw);
+    const double test_s = std::chrono::duration<double>(clock::now() - t0).count();
+    std::printf("%-40s %8zu triangles  import %.3f s  self-intersection test %.3f s (%s)\n", f, raw.triangles.size(),
+                import_s, test_s, hit ? "found" : "none");
+    EXPECT_LT(test_s, 2 * import_s + 0.2) << f;
+  }
 }
