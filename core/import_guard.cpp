@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <vector>
 
@@ -107,11 +108,15 @@ void checkNodeTree(const std::string& path, const Json& doc, const ImportLimits&
   const auto nodes = members(doc["nodes"]);
   const std::size_t n = nodes.size();
   // Children are indices (glTF 2) or ids (glTF 1).
+  std::map<std::string, std::size_t> byId;
+  if (doc["nodes"].is_object())
+    for (std::size_t i = 0; i < n; ++i) byId.emplace(nodes[i].first, i);
   auto indexOf = [&](const Json& c) -> std::size_t {
     if (c.is_number_unsigned() && c.get<std::uint64_t>() < n) return std::size_t(c.get<std::uint64_t>());
-    if (c.is_string())
-      for (std::size_t i = 0; i < n; ++i)
-        if (nodes[i].first == c.get<std::string>()) return i;
+    if (c.is_string()) {
+      const auto it = byId.find(c.get<std::string>());
+      if (it != byId.end()) return it->second;
+    }
     return n;
   };
   std::vector<std::vector<std::size_t>> children(n);
@@ -361,12 +366,13 @@ void checkOff(const std::string& path, std::uintmax_t size) {
   std::size_t k = 0;
   if (!words.empty() && words[0].find("OFF") != std::string::npos) k = 1;
   if (words.size() < k + 2) return;
+  // The leading digits, as assimp reads them ("12D" is 12); none is no count.
   auto count = [&](const std::string& w) -> long double {
-    if (w.empty() || w.find_first_not_of("0123456789") != std::string::npos) return -1;
-    return std::stold(w);
+    const std::size_t digits = std::min(w.find_first_not_of("0123456789"), w.size());
+    if (digits == 0 || digits > 30) throw Error(path, "OFF header counts '" + words[k] + " " + words[k + 1] + "' not understood");
+    return std::stold(w.substr(0, digits));
   };
   const long double v = count(words[k]), f = count(words[k + 1]);
-  if (v < 0 || f < 0) return;  // the importer says what is wrong
   // A vertex takes at least "0 0 0 " (6 bytes), a face "0 " (2 bytes).
   if (6 * v + 2 * f > (long double)size)
     throw Error(path, "OFF header declares " + words[k] + " vertices and " + words[k + 1] +

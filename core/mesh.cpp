@@ -454,7 +454,6 @@ LoadedMesh prepareMesh(const TriangleMesh& raw, const std::string& source,
     for (int h = 0; h < nh; ++h) tri[h / 3][h % 3] = vertexOf[h];
   }
 
-  requireNoSelfIntersection({pos, tri}, source);  // every body: the model assumes simple polyhedra
   // 5. Bodies: triangles connected across edges.
   std::vector<int> bodyOf(nt, -1);
   std::vector<int> bodyFirst;  // first triangle of each body (discovery order)
@@ -568,6 +567,7 @@ LoadedMesh prepareMesh(const TriangleMesh& raw, const std::string& source,
     if (flip[chosen]) std::swap(out[1], out[2]);
     m.triangles.push_back(out);
   }
+  requireNoSelfIntersection(m, source);  // the dual model assumes a simple polyhedron
   return result;
 }
 

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -321,17 +322,20 @@ TEST(Hardening, SelfIntersectingSolidsAreRefused) {
   const std::string a = dir.file("pushed.obj", pushed);
   expectRefused(runDualgrasp("model " + a + " --json " + (dir.path / "o.json").string()), a, "intersects itself",
                 dir.path / "o.json");
-  // Two overlapping cubes in one file.
-  std::string two = kCube;
-  for (const char* v : {"v 0.5 0.5 0.5\n", "v 1.5 0.5 0.5\n", "v 0.5 1.5 0.5\n", "v 1.5 1.5 0.5\n", "v 0.5 0.5 1.5\n",
-                        "v 1.5 0.5 1.5\n", "v 0.5 1.5 1.5\n", "v 1.5 1.5 1.5\n"})
-    two += v;
-  const std::string faces = "f 1 3 4\nf 1 4 2\nf 5 6 8\nf 5 8 7\nf 1 2 6\nf 1 6 5\nf 3 7 8\nf 3 8 4\nf 1 5 7\nf 1 7 3\nf 2 4 8\nf 2 8 6\n";
-  std::istringstream in(faces);
-  std::string f;
-  int x, y, z;
-  while (in >> f >> x >> y >> z) two += "f " + std::to_string(x + 8) + " " + std::to_string(y + 8) + " " + std::to_string(z + 8) + "\n";
-  const std::string b = dir.file("two.obj", two);
+  // One shell through itself: a prism over a pentagram, caps fanned from a corner.
+  std::string star;
+  for (int z = 0; z < 2; ++z)
+    for (int i = 0; i < 5; ++i)
+      star += "v " + std::to_string(std::cos(4 * M_PI * i / 5)) + " " + std::to_string(std::sin(4 * M_PI * i / 5)) + " " +
+              std::to_string(z) + "\n";
+  for (int i = 1; i < 4; ++i) star += "f 1 " + std::to_string(i + 2) + " " + std::to_string(i + 1) + "\n";
+  for (int i = 1; i < 4; ++i) star += "f 6 " + std::to_string(i + 6) + " " + std::to_string(i + 7) + "\n";
+  for (int i = 0; i < 5; ++i) {
+    const int j = (i + 1) % 5;
+    star += "f " + std::to_string(i + 1) + " " + std::to_string(j + 1) + " " + std::to_string(j + 6) + "\n";
+    star += "f " + std::to_string(i + 1) + " " + std::to_string(j + 6) + " " + std::to_string(i + 6) + "\n";
+  }
+  const std::string b = dir.file("star.obj", star);
   expectRefused(runDualgrasp("model " + b), b, "intersects itself");
 }
 

@@ -46,6 +46,27 @@ TriangleMesh sphere(int rings, int segments) {
   return m;
 }
 
+// A prism over the pentagram {5/2}: a closed 2-manifold whose side walls cross each other.
+TriangleMesh starPrism() {
+  TriangleMesh m;
+  const int n = 5;
+  for (int z = 0; z < 2; ++z)
+    for (int i = 0; i < n; ++i) {
+      const double a = 2 * M_PI * (2 * i) / n;
+      m.positions.push_back(Vec3(std::cos(a), std::sin(a), z));
+    }
+  for (int i = 1; i + 1 < n; ++i) {
+    m.triangles.push_back({0, i + 1, i});
+    m.triangles.push_back({n, n + i, n + i + 1});
+  }
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    m.triangles.push_back({i, j, j + n});
+    m.triangles.push_back({i, j + n, i + n});
+  }
+  return m;
+}
+
 }  // namespace
 
 TEST(SelfIntersection, ClosedSolidsHaveNone) {
@@ -117,11 +138,12 @@ TEST(SelfIntersection, PrepareMeshRefusesWithThePlace) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("pushed.obj: the surface intersects itself near ("), std::string::npos) << e.what();
   }
-  // Two overlapping boxes in one file; two boxes resting on each other without shared vertices.
-  EXPECT_THROW(prepareMesh(merged(box(Vec3(0, 0, 0), Vec3(2, 2, 2)), box(Vec3(1, 1, 1), Vec3(3, 3, 3))), "two"), Error);
-  EXPECT_THROW(prepareMesh(merged(box(Vec3(0, 0, 0), Vec3(2, 2, 2)), box(Vec3(0.5, 2, 0.5), Vec3(1.5, 3, 1.5))), "stacked"),
-               Error);
-  // Touching at one corner: two bodies, accepted; a box inside a larger one: accepted.
+  // One shell passing through itself: a prism over a pentagram (caps fanned from a corner).
+  EXPECT_THROW(prepareMesh(starPrism(), "star"), Error);
+  // Separate bodies are separate solids: the one used is checked, overlapping or touching
+  // neighbours (parts of an assembly) are not refused.
+  EXPECT_EQ(prepareMesh(merged(box(Vec3(0, 0, 0), Vec3(2, 2, 2)), box(Vec3(1, 1, 1), Vec3(3, 3, 3))), "two").bodies.size(),
+            2u);
   EXPECT_EQ(prepareMesh(merged(box(Vec3(0, 0, 0), Vec3(1, 1, 1)), box(Vec3(1, 1, 1), Vec3(2, 2, 2))), "kiss").bodies.size(), 2u);
   EXPECT_EQ(prepareMesh(merged(box(Vec3(0, 0, 0), Vec3(3, 3, 3)), box(Vec3(1, 1, 1), Vec3(2, 2, 2))), "nested").bodies.size(), 2u);
 }
