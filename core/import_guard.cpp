@@ -222,10 +222,21 @@ void checkPly(const std::string& path, const std::string& data) {
   if (data.rfind("ply", 0) != 0) return;  // the importer says what is wrong
   // assimp's PLY reader can loop forever on a header it does not understand: only a header of
   // known lines, ended by end_header, reaches it.
-  const std::size_t header_end = data.find("end_header");
+  // The line that is exactly "end_header" (a property line merely containing it is no end).
+  std::size_t header_end = std::string::npos, body = data.size();
+  for (std::size_t at = 0; at < data.size();) {
+    std::size_t nl = data.find('\n', at);
+    if (nl == std::string::npos) nl = data.size();
+    std::size_t stop = nl;
+    while (stop > at && (data[stop - 1] == '\r' || data[stop - 1] == ' ')) --stop;
+    if (data.compare(at, stop - at, "end_header") == 0) {
+      header_end = at;
+      body = std::min(nl + 1, data.size());
+      break;
+    }
+    at = nl + 1;
+  }
   if (header_end == std::string::npos) throw Error(path, "PLY header has no end_header line");
-  std::size_t body = data.find('\n', header_end);
-  body = body == std::string::npos ? data.size() : body + 1;
   std::istringstream header(data.substr(0, header_end));
   std::string line, format;
   std::vector<PlyElement> elements;
