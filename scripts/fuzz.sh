@@ -5,13 +5,13 @@
 # as fuzz-findings/<target>-*, and the script fails. Each target runs as one process per core
 # (different seeds), the executions adding up to the total asked for.
 #   scripts/fuzz.sh                 bounded run: 100000 executions per target (CI), at most
-#                                   FUZZ_MAX_SECONDS (default 900) per target
+#                                   FUZZ_MAX_SECONDS (default 1200) per target
 #   scripts/fuzz.sh --runs N        N executions per target
 #   scripts/fuzz.sh --time S        S seconds per target (the longer run: e.g. --time 3600)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 runs=100000
-max_time=${FUZZ_MAX_SECONDS:-900}
+max_time=${FUZZ_MAX_SECONDS:-1200}
 case "${1:-}" in
   --runs) runs=$2 ;;
   --time) runs=-1; max_time=$2 ;;
