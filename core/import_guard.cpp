@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -203,6 +204,7 @@ void checkGlb(const std::string& path, const std::string& data, const ImportLimi
 struct PlyProperty {
   int size = 0;             // scalar size, or the list's item size
   int count_size = 0;       // > 0: a list with a count of this size
+  bool integer = true;      // the scalar or list item is an integer type
 };
 struct PlyElement {
   std::string name;
@@ -216,6 +218,60 @@ int plyTypeSize(const std::string& t) {
   if (t == "int" || t == "uint" || t == "float" || t == "int32" || t == "uint32" || t == "float32") return 4;
   if (t == "double" || t == "float64") return 8;
   return 0;
+}
+
+bool isInteger(const std::string& t) {
+  const std::size_t a = (t[0] == '-' || t[0] == '+') ? 1 : 0;
+  return a < t.size() && t.size() <= a + 18 && t.find_first_not_of("0123456789", a) == std::string::npos;
+}
+
+bool isNumber(const std::string& t) {
+  char* end = nullptr;
+  std::strtod(t.c_str(), &end);
+  return end != t.c_str() && *end == '\0';
+}
+
+// ASCII body: one line per element instance (assimp reads it by lines), every value a number
+// of its type, list counts that match the line, face indices inside the vertex range.
+void checkPlyAscii(const std::string& path, const std::string& data, std::size_t pos,
+                   const std::vector<PlyElement>& elements) {
+  std::uint64_t vertices = 0;
+  for (const PlyElement& e : elements)
+    if (e.name == "vertex") vertices = e.count;
+  std::vector<std::string> tokens;
+  for (const PlyElement& e : elements) {
+    const bool face = e.name == "face";
+    for (std::uint64_t i = 0; i < e.count; ++i) {
+      tokens.clear();
+      while (tokens.empty()) {
+        if (pos >= data.size()) throw Error(path, "PLY body shorter than its header declares");
+        std::size_t nl = data.find('\n', pos);
+        if (nl == std::string::npos) nl = data.size();
+        std::istringstream words(data.substr(pos, nl - pos));
+        for (std::string w; words >> w;) tokens.push_back(w);
+        pos = nl + 1;
+      }
+      auto refuse = [&](const std::string& why) {
+        throw Error(path, "PLY " + e.name + " " + std::to_string(i) + ": " + why);
+      };
+      std::size_t t = 0;
+      for (const PlyProperty& p : e.props) {
+        std::uint64_t n = 1;
+        if (p.count_size > 0) {
+          if (t >= tokens.size() || !isInteger(tokens[t]) || tokens[t][0] == '-') refuse("invalid list count");
+          n = std::stoull(tokens[t++]);
+          if (face && n == 0) refuse("has no vertex indices");
+        }
+        if (n > tokens.size() - t) refuse("fewer values than declared");
+        for (std::uint64_t k = 0; k < n; ++k, ++t) {
+          if (!(p.integer ? isInteger(tokens[t]) : isNumber(tokens[t]))) refuse("'" + tokens[t].substr(0, 20) + "' is not a number of its type");
+          if (face && p.count_size > 0 && (tokens[t][0] == '-' || std::stoull(tokens[t]) >= vertices))
+            refuse("vertex index " + tokens[t] + " out of range (" + std::to_string(vertices) + " vertices)");
+        }
+      }
+      if (t != tokens.size()) refuse("more values on its line than declared");
+    }
+  }
 }
 
 void checkPly(const std::string& path, const std::string& data) {
@@ -263,9 +319,11 @@ void checkPly(const std::string& path, const std::string& data) {
         f >> a >> b;
         p.count_size = plyTypeSize(a);
         p.size = plyTypeSize(b);
+        p.integer = b.find("float") == std::string::npos && b != "double";
         if (p.count_size == 0 || p.size == 0) throw Error(path, "PLY list property with unknown types '" + a + " " + b + "'");
       } else {
         p.size = plyTypeSize(type);
+        p.integer = type.find("float") == std::string::npos && type != "double";
         if (p.size == 0) throw Error(path, "PLY property of unknown type '" + type + "'");
       }
       elements.back().props.push_back(p);
@@ -288,7 +346,8 @@ void checkPly(const std::string& path, const std::string& data) {
   if (needed > (long double)available)
     throw Error(path, "PLY header declares more elements than the file holds (" + std::to_string(available) +
                           " bytes after the header)");
-  // Walk the body: list counts, faces with no vertex, and truncation.
+  if (ascii) return checkPlyAscii(path, data, body, elements);
+  // Walk the binary body: list counts, faces with no vertex, and truncation.
   std::size_t pos = body;
   auto readCount = [&](int size) -> std::uint64_t {
     if (pos + std::size_t(size) > data.size()) throw Error(path, "PLY body shorter than its header declares");

@@ -96,7 +96,16 @@ TEST(ImportGuard, PlyAndOffCounts) {
   EXPECT_EQ(refusal([&] { checkImportInput(d.put("in/ok.ply", head + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")); }), "");
   EXPECT_NE(refusal([&] { checkImportInput(d.put("in/z.ply", head + "0 0 0\n1 0 0\n0 1 0\n0\n")); }).find("no vertex"),
             std::string::npos);
-  EXPECT_NE(refusal([&] { checkImportInput(d.put("in/t.ply", head + "0 0 0\n1 0 0\n0 1 0\n3 0 1\n")); }).find("shorter"),
+  EXPECT_NE(refusal([&] { checkImportInput(d.put("in/t.ply", head + "0 0 0\n1 0 0\n0 1 0\n3 0 1\n")); }).find("fewer values"),
+            std::string::npos);
+  EXPECT_NE(refusal([&] { checkImportInput(d.put("in/s.ply", head + "0 0 0\n1 0 0\n")); }).find("PLY"), std::string::npos);
+  EXPECT_NE(refusal([&] { checkImportInput(d.put("in/r.ply", head + "0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n")); }).find("out of range"),
+            std::string::npos);
+  EXPECT_NE(refusal([&] { checkImportInput(d.put("in/n.ply", head + "0 0 0\n1 x 0\n0 1 0\n3 0 1 2\n")); }).find("not a number"),
+            std::string::npos);
+  EXPECT_NE(refusal([&] { checkImportInput(d.put("in/m.ply", head + "0 0 0\n1 0\n0 1 0 0\n3 0 1 2\n")); }).find("vertex 1"),
+            std::string::npos);
+  EXPECT_NE(refusal([&] { checkImportInput(d.put("in/e.ply", head + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2 7\n")); }).find("more values"),
             std::string::npos);
   std::string huge = head;
   huge.replace(huge.find("vertex 3"), 8, "vertex 18446744073709551615");
