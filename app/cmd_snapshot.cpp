@@ -241,7 +241,6 @@ void addSnapshotCommand(CLI::App& root) {
     ModelOptions mo;
     mo.rest_face = idOption("--rest", a->rest);
     mo.body = idOption("--body", a->body);
-    if (a->pair) requireRange("--pair", *a->pair, 0, OptionLimits{}.max_face_id);
     requireRange("--point", a->point, 0, OptionLimits{}.max_face_id);
     if (!std::isfinite(a->roll)) throw Error("--roll", "must be a finite number of degrees");
     // The model (and the plan) load on a second thread while this one starts the GL context and

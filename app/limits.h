@@ -12,7 +12,7 @@ struct OptionLimits {
   int max_rolls = 3600;            // 0.1° steps; each roll multiplies the poses tested
   int max_points_per_pair = 1000;  // grasp points per face pair
   int max_threads = 1024;
-  int max_face_id = 100000000;     // --rest, --body, --pair, --point: ids, far above any real model
+  int max_face_id = 100000000;     // --rest, --body, --point: ids, far above any real model
 };
 
 // Throws dg::Error(option, "must lie in LO..HI (got V)") unless lo <= value <= hi.
