@@ -423,6 +423,7 @@ void addBenchCommand(CLI::App& root) {
                   "shared/corpus above the executable)");
   cmd->footer("Example: dualgrasp bench model --generated --repeat 1 --json bench.json");
   cmd->callback([args] {
+    checkOutputPath(args->json);
     struct Input {
       std::string name, path, source;  // source: what the JSON names (generated files are removed)
     };

@@ -9,9 +9,11 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "app/commands.h"
 #include "app/gripper_io.h"
+#include "app/limits.h"
 #include "app/output.h"
 #include "app/plan_json.h"
 #include "core/error.h"
@@ -23,7 +25,8 @@ void addPlanCommand(CLI::App& root) {
   struct Args {
     std::string file, json, csv, frame = "file", pose_of = "pads", rank = "thesis";
     double pregrasp = 0;
-    int rest = -1, body = -1, rolls = 36, points = 16, threads = 0;
+    std::optional<int> rest, body;
+    int rolls = 36, points = 16, threads = 0;
     double pad_fraction = 0.1;
     bool rejected = false;
     GripperChoice gripper;
@@ -51,19 +54,23 @@ void addPlanCommand(CLI::App& root) {
   cmd->add_option("--csv", a->csv, "Write one row per valid grasp to PATH (- for stdout)");
   cmd->add_flag("--rejected", a->rejected, "Include every rejected pose with its reason in the JSON");
   cmd->add_option("--threads", a->threads, "Worker threads (0: all cores); results do not depend on it")->capture_default_str();
-  cmd->add_option("--rest", a->rest, "Face id the object rests on (-1: the stable hull facet with the lowest centroid)")
+  cmd->add_option("--rest", a->rest, "Face id the object rests on (default: the stable hull facet with the lowest centroid)")
       ->capture_default_str();
-  cmd->add_option("--body", a->body, "Which closed body of the file to use (-1: the largest)")->capture_default_str();
+  cmd->add_option("--body", a->body, "Which closed body of the file to use (default: the largest)");
   cmd->footer("Example: dualgrasp plan part.stl --gripper robotiq-2f-85 --unit in --pose-of flange --pregrasp 2 --csv grasps.csv");
   cmd->callback([a] {
-    if (a->rolls < 1) throw Error("--rolls must be at least 1 (got " + std::to_string(a->rolls) + ")");
-    if (a->points < 1) throw Error("--points-per-pair must be at least 1 (got " + std::to_string(a->points) + ")");
-    if (a->threads < 0) throw Error("--threads must not be negative");
-    if (!(a->pad_fraction >= 0 && a->pad_fraction <= 1)) throw Error("--pad-fraction must lie in [0, 1]");
+    const OptionLimits limits;
+    requireRange("--rolls", a->rolls, 1, limits.max_rolls);
+    requireRange("--points-per-pair", a->points, 1, limits.max_points_per_pair);
+    requireRange("--threads", a->threads, 0, limits.max_threads);
+    if (!(a->pad_fraction >= 0 && a->pad_fraction <= 1)) throw Error("--pad-fraction", "must lie in [0, 1]");
     if (!(a->pregrasp >= 0) || !std::isfinite(a->pregrasp)) throw Error("--pregrasp must be a finite distance >= 0");
     ModelOptions mo;
-    mo.rest_face = a->rest;
-    mo.body = a->body;
+    mo.rest_face = idOption("--rest", a->rest);
+    mo.body = idOption("--body", a->body);
+    checkOutputPath(a->json);
+    checkOutputPath(a->csv);
+    if (!a->json.empty() && a->json == a->csv) throw Error(a->json, "given for both --json and --csv");
     DualModel model = loadDualModel(a->file, mo);
     printPrecisionWarning(model);
     std::string note;
@@ -112,8 +119,8 @@ void addPlanCommand(CLI::App& root) {
     if (!a->json.empty()) j = planJson(in, a->rejected);
     if (!a->csv.empty()) csv = planCsv(in);
     if (!quiet_stdout) std::cout << planSummary(in);
-    if (!a->json.empty()) writeOutput(a->json, j.dump(1) + "\n");
-    if (!a->csv.empty()) writeOutput(a->csv, csv);
+    // Both files or neither.
+    writeOutputs({{a->json, a->json.empty() ? std::string() : j.dump(1) + "\n", {}}, {a->csv, csv, {}}});
   });
 }
 

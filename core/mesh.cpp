@@ -18,7 +18,9 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/import_guard.h"
 #include "core/mesh_readers.h"
+#include "core/self_intersection.h"
 
 namespace dg {
 namespace {
@@ -223,6 +225,7 @@ double signedVolume(const TriangleMesh& mesh) {
 }
 
 TriangleMesh importMesh(const std::string& path) {
+  checkImportInput(path);  // size, declared counts, glTF depth and references, before assimp
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
   if (ec || !fs::exists(st)) throw Error(path, "no such file");
@@ -544,6 +547,7 @@ LoadedMesh prepareMesh(const TriangleMesh& raw, const std::string& source,
     if (flip[chosen]) std::swap(out[1], out[2]);
     m.triangles.push_back(out);
   }
+  requireNoSelfIntersection(m, source);  // the dual model assumes a simple polyhedron
   return result;
 }
 
