@@ -547,7 +547,10 @@ LoadedMesh prepareMesh(const TriangleMesh& raw, const std::string& source,
     if (flip[chosen]) std::swap(out[1], out[2]);
     m.triangles.push_back(out);
   }
-  requireNoSelfIntersection(m, source);  // the dual model assumes a simple polyhedron
+  // The dual model assumes a simple polyhedron; crossings within the contact tolerance (never
+  // below the input's rounding, core/precision.h) are contact.
+  requireNoSelfIntersection(m, source,
+                            effectiveTolerances(Tolerances{.weld = options.weld}, diag, raw.precision).on_plane * diag);
   return result;
 }
 

@@ -202,7 +202,7 @@ constexpr int kLeaf = 4;
 
 class Finder {
 public:
-  explicit Finder(const TriangleMesh& m) : m_(m) {
+  Finder(const TriangleMesh& m, double tolerance) : m_(m), tolerance_(tolerance) {
     const int nt = int(m.triangles.size());
     // Vertices at the same position are one vertex for the sharing rules: sort by position,
     // each run of equal positions maps to its first vertex.
@@ -325,8 +325,32 @@ private:
         if (best.triangle_a >= 0 && std::pair(s, t) >= std::pair(best.triangle_a, best.triangle_b)) continue;
         if (!boxes_[size_t(s)].overlaps(boxes_[size_t(t)])) continue;
         Vec3 at;
-        if (intersects(s, t, &at)) best = SelfIntersection{s, t, at};
+        if (intersects(s, t, &at) && deeperThanTolerance(s, t)) best = SelfIntersection{s, t, at};
       }
+  }
+
+  // How far each triangle reaches through the other's plane, the smaller of the two: two
+  // triangles that cross by no more than the input's rounding merely touch (a vertex on a face
+  // in the file, moved a hair across by float32 rounding), and a fold lies in one plane.
+  bool deeperThanTolerance(int s, int t) const {
+    if (!(tolerance_ > 0)) return true;
+    auto through = [&](const std::array<int, 3>& A, const std::array<int, 3>& B) {
+      const auto& P = m_.positions;
+      const Vec3& a = P[size_t(B[0])];
+      Vec3 n = (P[size_t(B[1])] - a).cross(P[size_t(B[2])] - a);
+      if (!(n.norm() > 0)) return 0.0;
+      n.normalize();
+      double above = 0, below = 0;
+      for (int v : A) {
+        const double d = n.dot(P[size_t(v)] - a);
+        above = std::max(above, d);
+        below = std::max(below, -d);
+      }
+      return std::min(above, below);
+    };
+    const auto& T = m_.triangles[size_t(s)];
+    const auto& U = m_.triangles[size_t(t)];
+    return std::min(through(T, U), through(U, T)) > tolerance_;
   }
 
   bool intersects(int s, int t, Vec3* at) const {
@@ -380,6 +404,7 @@ private:
   }
 
   const TriangleMesh& m_;
+  double tolerance_ = 0;
   std::vector<int> canon_, order_;
   std::vector<Box> boxes_;
   std::vector<Node> nodes_;
@@ -387,10 +412,12 @@ private:
 
 }  // namespace
 
-std::optional<SelfIntersection> findSelfIntersection(const TriangleMesh& mesh) { return Finder(mesh).run(); }
+std::optional<SelfIntersection> findSelfIntersection(const TriangleMesh& mesh, double tolerance) {
+  return Finder(mesh, tolerance).run();
+}
 
-void requireNoSelfIntersection(const TriangleMesh& mesh, const std::string& source) {
-  const auto hit = findSelfIntersection(mesh);
+void requireNoSelfIntersection(const TriangleMesh& mesh, const std::string& source, double tolerance) {
+  const auto hit = findSelfIntersection(mesh, tolerance);
   if (!hit) return;
   char buf[160];
   std::snprintf(buf, sizeof buf, "the surface intersects itself near (%.6g, %.6g, %.6g)", hit->point.x(),

@@ -23,11 +23,14 @@ struct SelfIntersection {
 // at a vertex lying on another triangle is. Among all intersecting pairs the smallest
 // (triangle_a, triangle_b) is returned, so the answer does not depend on the thread count.
 // Candidates come from a bounding-volume hierarchy: O(n log n) for a mesh of evenly sized
-// triangles.
-std::optional<SelfIntersection> findSelfIntersection(const TriangleMesh& mesh);
+// triangles. With a `tolerance` (file units) a pair counts only when each triangle reaches
+// through the other's plane by more than it: crossings within the input's rounding (a vertex
+// that lies on a face in the file, moved a hair across by float32 rounding far from the
+// origin) are contact, not intersection.
+std::optional<SelfIntersection> findSelfIntersection(const TriangleMesh& mesh, double tolerance = 0);
 
 // Throws dg::Error(source, "the surface intersects itself at (x, y, z) ...") when
 // findSelfIntersection finds a pair.
-void requireNoSelfIntersection(const TriangleMesh& mesh, const std::string& source);
+void requireNoSelfIntersection(const TriangleMesh& mesh, const std::string& source, double tolerance = 0);
 
 }  // namespace dg

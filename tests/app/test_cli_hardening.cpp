@@ -4,6 +4,8 @@
 // block whoever opened it, so a run that returns promptly never opened it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -341,7 +343,9 @@ TEST(Hardening, SelfIntersectingSolidsAreRefused) {
 
 // Depends on a double-precision OBJ reader (assimp reads floats: the corners coincide). Enable
 // once the OBJ import reads doubles.
-TEST(Hardening, DISABLED_UnitCubeFarFromTheOriginLoads) {
+// A unit cube at x = 1e15, where doubles are 0.125 apart: no tolerance can be honoured there,
+// so it is refused as too coarse (it used to say "all vertices coincide").
+TEST(Hardening, UnitCubeFarFromTheOriginIsTooCoarse) {
   TempDir dir;
   std::string far;
   for (int i = 0; i < 8; ++i)
@@ -350,7 +354,10 @@ TEST(Hardening, DISABLED_UnitCubeFarFromTheOriginLoads) {
   far += kCube.substr(kCube.find('f'));
   const std::string file = dir.file("far.obj", far);
   RunResult r = runDualgrasp("model " + file);
-  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find(file + ": too coarse for the part's size"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");
 }
 
 // Every input the fuzzers found a fault with (tests/data/fuzz/, README of that folder): refused

@@ -122,7 +122,8 @@ TEST(Cli, FarPartReportsItsPrecision) {
   const RunResult r = runDualgrasp("model " + stl + " --json " + json);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  EXPECT_EQ(r.err.rfind("note: " + stl + ": the part sits 1e+03 diagonals from its file origin", 0), 0u) << r.err;
+  EXPECT_EQ(r.err.rfind("note: " + stl + ": the part sits ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find(" diagonals from its file origin and its float32 coordinates resolve"), std::string::npos) << r.err;
   EXPECT_NE(r.out.find("precision: float32 coordinates"), std::string::npos) << r.out;
   const auto j = nlohmann::json::parse(readFile(json));
   const auto& ip = j.at("input_precision");

@@ -325,9 +325,12 @@ TEST(Invariance, Float32FilesKeepTheStructureOrSayTheyAreTooCoarse) {
       try {
         m = loadDualModel(p.string(), opt);
       } catch (const Error& err) {
-        // Too coarse a file may be refused outright; a fine one never.
+        // Too coarse a file may be refused outright (too coarse, or the rounding made the
+        // surface cross itself or moved the resting face off the hull), in one line naming it;
+        // a fine one never.
         EXPECT_FALSE(fine) << what << ": " << err.what();
-        EXPECT_NE(std::string(err.what()).find("too coarse"), std::string::npos) << what << ": " << err.what();
+        EXPECT_EQ(std::string(err.what()).rfind(p.string() + ": ", 0), 0u) << what << ": " << err.what();
+        EXPECT_EQ(std::string(err.what()).find('\n'), std::string::npos) << what;
         ++coarse;
         continue;
       }

@@ -115,7 +115,11 @@ TEST(Corpus, HullPlanesMatchQhullProgram) {
     DualModel m = loadDualModel((kCorpus / e.file).string());
     std::vector<Vec3> file_pts;
     for (const Vec3& p : m.mesh.positions) file_pts.push_back(m.frame.toFile(p));
-    const double tol = 1e-6 * m.diagonal;
+    // The file's precision may have raised the offset tolerance (core/precision.h): a face whose
+    // plane the extreme points pass by less than the requested 1e-6 of the diagonal is on the
+    // hull, one they pass by more than the tolerance in force is not, and between the two the
+    // file's rounding decides.
+    const double tol = 1e-6 * m.diagonal, tol_in_force = m.tolerances.coplanar_offset * m.diagonal;
     std::vector<double> fx = runQhull(file_pts, "Fx");
     ASSERT_FALSE(fx.empty());
     std::set<int> extreme;
@@ -128,7 +132,8 @@ TEST(Corpus, HullPlanesMatchQhullProgram) {
       double off = f.offset + n.dot(m.frame.origin_in_file);
       double beyond = -1e300;
       for (int p : extreme) beyond = std::max(beyond, n.dot(file_pts[p]) - off);
-      EXPECT_EQ(f.on_hull, beyond <= tol) << f.name << " area " << f.area << " beyond " << beyond / m.diagonal;
+      if (beyond <= tol || beyond > tol_in_force)
+        EXPECT_EQ(f.on_hull, beyond <= tol) << f.name << " area " << f.area << " beyond " << beyond / m.diagonal;
     }
     std::vector<double> pl = runQhull(file_pts, "n");
     ASSERT_GE(pl.size(), 2u);
