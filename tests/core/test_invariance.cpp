@@ -462,3 +462,64 @@ TEST(Invariance, TolerancesFollowTheInputPrecision) {
     EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
   }
 }
+
+// Criteria 1 and 3a agree: a pair whose planes differ by 2.5e-5 rad (below the parallel
+// tolerance, 1e-4) is suitable, and then no pose of it is refused because a pad misses its
+// face's plane: the pads sit at each grasp point's own spacing.
+TEST(Invariance, NearParallelPairsKeepTheirPadsOnTheFaces) {
+  // A 40 × 30 × 20 box whose x = 40 face leans by 2.5e-5 rad about z (its y = 30 edge moved).
+  const double lean = 2.5e-5, dx = 30 * std::tan(lean);
+  TriangleMesh box;
+  for (int k = 0; k < 8; ++k) {
+    const double y = (k & 2) ? 30 : 0;
+    const double x = (k & 1) ? 40 + (y > 0 ? dx : 0) : 0;
+    box.positions.emplace_back(x, y, (k & 4) ? 20 : 0);
+  }
+  box.triangles = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
+                   {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+  const DualModel m = buildDualModel(prepareMesh(box, "leaning box"));
+  ASSERT_EQ(m.faces.size(), 6u);
+  PlannerOptions po;
+  po.rolls = 12;
+  po.points_per_pair = 16;
+  po.keep_rejected = true;
+  GripperParams gripper = defaultGripper(m.diagonal);
+  gripper.max_opening = m.diagonal;  // opens over the 40 of the leaning pair
+  const PlanResult r = plan(m, gripper, po);
+  int leaning = -1;
+  for (size_t k = 0; k < r.pairs.size(); ++k) {
+    const PairResult& p = r.pairs[k];
+    if (std::abs(std::abs(m.faces[size_t(p.fi)].normal.dot(m.faces[size_t(p.fj)].normal)) - 1) > 1e-12) leaning = int(k);
+  }
+  ASSERT_GE(leaning, 0) << "the leaning pair was not suitable";
+  const PairResult& p = r.pairs[size_t(leaning)];
+  EXPECT_GT(p.verdict.angle, 0.5 * lean);
+  EXPECT_GE(p.points.size(), 4u);
+  EXPECT_GT(p.valid_poses, 0);
+  for (const Rejection& x : r.rejected)
+    if (x.pair == leaning) EXPECT_NE(x.verdict.reason, Reason::pad_off_face) << "point " << x.point << " roll " << x.roll_deg;
+  // Off the origin's line the old placement missed face j by the lean times the distance: make
+  // sure such points are among those tested.
+  double farthest = 0;
+  const Vec3 axis = -m.faces[size_t(p.fi)].normal;
+  for (const Vec3& q : p.points) farthest = std::max(farthest, (q - q.dot(axis) * axis).norm());
+  EXPECT_GT(farthest * lean, m.tolerances.coplanar_offset * m.diagonal);
+}
+
+// The resting face's dual point lies on the −v axis exactly, and is the table's (§5.5.2).
+TEST(Invariance, RestingFaceDualPointIsOnTheVerticalAxis) {
+  TempDir dir;
+  int checked = 0;
+  for (const fs::path& file : meshes()) {
+    if (!fs::exists(file)) continue;
+    const auto ref = reference(file, dir);
+    if (!ref || ref->model.rest_face < 0) continue;
+    const Face& rest = ref->model.faces[size_t(ref->model.rest_face)];
+    EXPECT_EQ(rest.dual.x(), 0.0) << file;
+    EXPECT_EQ(rest.dual.z(), 0.0) << file;
+    EXPECT_LT(rest.dual.y(), 0.0) << file;
+    EXPECT_EQ(ref->model.table_dual, rest.dual) << file;
+    ++checked;
+  }
+  EXPECT_GE(checked, 7);
+}
