@@ -25,7 +25,12 @@ namespace {
 // tolerance can bridge, each face looking up its own and its opposite normal's neighbourhood.
 // Every other pair of FC is not parallel by construction (its normals differ by more than a cell).
 std::vector<std::pair<int, int>> parallelCandidates(const DualModel& m) {
-  const double cell = std::max(2 * m.tolerances.parallel_angle, 1e-9);
+  // Wide enough for the parallel tolerance and its widening by the input's rounding
+  // (suitablePair in core/validity.cpp): at most 0.01 rad.
+  double widest = 0;
+  const double e = m.precision.positionError();
+  for (const Face& f : m.faces) widest = std::max(widest, 4 * e / std::sqrt(std::max(f.area, 1e-300)));
+  const double cell = std::max(2 * (m.tolerances.parallel_angle + std::min(widest, 0.01)), 1e-9);
   auto cellOf = [&](const Vec3& n) {
     return std::array<int64_t, 3>{int64_t(std::floor(n.x() / cell)), int64_t(std::floor(n.y() / cell)),
                                   int64_t(std::floor(n.z() / cell))};

@@ -105,7 +105,12 @@ PairVerdict suitablePair(const DualModel& model, int fi, int fj, const GripperPa
   v.opposite_sides = v.s < 0;
   // Spacing (6.1.1)/(7.1.2): |sgn_i/|f'_i| + sgn_j/|f'_j||.
   v.spacing = std::abs(A.sign / la + B.sign / lb);
-  if (!(v.angle <= model.tolerances.parallel_angle)) {
+  // A face's fitted normal is uncertain by about 2e / (its size) from the input's rounding e
+  // (core/precision.h); the parallel tolerance widens by that, so the same pair is parallel
+  // wherever the part sits in its file (no change for double-precision input near its origin).
+  const double e = model.precision.positionError();
+  const double slack = 2 * e * (1 / std::sqrt(std::max(A.area, 1e-300)) + 1 / std::sqrt(std::max(B.area, 1e-300)));
+  if (!(v.angle <= model.tolerances.parallel_angle + std::min(slack, 0.01))) {
     v.reason = Reason::not_parallel;
     return v;
   }
