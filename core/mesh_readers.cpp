@@ -140,24 +140,27 @@ void triangulate(const std::vector<Vec3>& pos, const std::vector<int>& poly,
   if (!convex && normal.squaredNorm() > 0) {
     std::vector<int> ring = poly;
     std::vector<std::array<int, 3>> ears;
-    while (ring.size() > 3) {
-      bool clipped = false;
+    // The scan goes on from the last ear rather than starting over, so a polygon costs about
+    // n² tests; a ring that yields no ear in a full turn stops (and is fanned).
+    size_t k = 0, since_clip = 0;
+    while (ring.size() > 3 && since_clip < ring.size()) {
       const size_t m = ring.size();
-      for (size_t k = 0; k < m && !clipped; ++k) {
-        const int a = ring[(k + m - 1) % m], b = ring[k], c = ring[(k + 1) % m];
-        if (!(turn(a, b, c) > 0)) continue;
-        bool empty = true;  // no other ring point inside triangle abc
-        for (size_t j = 0; j < m && empty; ++j) {
-          const int p = ring[j];
-          if (p == a || p == b || p == c) continue;
-          empty = !(turn(a, b, p) >= 0 && turn(b, c, p) >= 0 && turn(c, a, p) >= 0);
-        }
-        if (!empty) continue;
+      k %= m;
+      const int a = ring[(k + m - 1) % m], b = ring[k], c = ring[(k + 1) % m];
+      bool ear = turn(a, b, c) > 0;
+      for (size_t j = 0; j < m && ear; ++j) {  // no other ring point inside triangle abc
+        const int p = ring[j];
+        if (p == a || p == b || p == c) continue;
+        ear = !(turn(a, b, p) >= 0 && turn(b, c, p) >= 0 && turn(c, a, p) >= 0);
+      }
+      if (ear) {
         ears.push_back({a, b, c});
         ring.erase(ring.begin() + long(k));
-        clipped = true;
+        since_clip = 0;
+      } else {
+        ++k;
+        ++since_clip;
       }
-      if (!clipped) break;
     }
     if (ring.size() == 3) {
       out.insert(out.end(), ears.begin(), ears.end());
