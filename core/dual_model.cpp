@@ -212,6 +212,7 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
   model.body = loaded.body;
   model.body_info = loaded.bodies;
   model.degenerate_triangles = loaded.degenerate_triangles;
+  model.self_intersection_checked = loaded.self_intersection_checked;
   model.precision = file_mesh.precision;
   model.bbox_min = model.bbox_max = file_mesh.positions.empty() ? Vec3::Zero() : file_mesh.positions[0];
   for (const Vec3& p : file_mesh.positions) {

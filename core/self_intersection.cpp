@@ -1,5 +1,7 @@
 #include "core/self_intersection.h"
 
+#include <atomic>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -202,7 +204,8 @@ constexpr int kLeaf = 4;
 
 class Finder {
 public:
-  Finder(const TriangleMesh& m, double tolerance) : m_(m), tolerance_(tolerance) {
+  Finder(const TriangleMesh& m, double tolerance)
+      : m_(m), tolerance_(tolerance), budget_(50 * (long long)m.triangles.size() + 1'000'000) {
     const int nt = int(m.triangles.size());
     // Vertices at the same position are one vertex for the sharing rules: sort by position,
     // each run of equal positions maps to its first vertex.
@@ -245,7 +248,7 @@ public:
       std::vector<std::pair<int, int>> stack;
       for (size_t i = begin; i < end; ++i) {
         stack.assign(1, tasks[i]);
-        while (!stack.empty()) {
+        while (!stack.empty() && !aborted_.load(std::memory_order_relaxed)) {
           const auto [a, b] = stack.back();
           stack.pop_back();
           if (!expand(a, b, stack, false)) leafPairs(a, b, found[i]);
@@ -318,6 +321,12 @@ private:
 
   void leafPairs(int a, int b, SelfIntersection& best) const {
     const Node &A = nodes_[size_t(a)], &B = nodes_[size_t(b)];
+    // A budget on pair tests: fans of long triangles from one vertex (a gear's caps) put every
+    // pair's boxes over each other, which no hierarchy can separate.
+    if (work_.fetch_add((long long)(A.end - A.begin) * (B.end - B.begin), std::memory_order_relaxed) > budget_) {
+      aborted_.store(true, std::memory_order_relaxed);
+      return;
+    }
     for (int i = A.begin; i < A.end; ++i)
       for (int j = (a == b ? i + 1 : B.begin); j < B.end; ++j) {
         int s = order_[size_t(i)], t = order_[size_t(j)];
@@ -403,8 +412,15 @@ private:
     return true;
   }
 
+public:
+  bool complete() const { return !aborted_.load(); }
+
+private:
   const TriangleMesh& m_;
   double tolerance_ = 0;
+  long long budget_ = 0;
+  mutable std::atomic<long long> work_{0};
+  mutable std::atomic<bool> aborted_{false};
   std::vector<int> canon_, order_;
   std::vector<Box> boxes_;
   std::vector<Node> nodes_;
@@ -412,13 +428,17 @@ private:
 
 }  // namespace
 
-std::optional<SelfIntersection> findSelfIntersection(const TriangleMesh& mesh, double tolerance) {
-  return Finder(mesh, tolerance).run();
+std::optional<SelfIntersection> findSelfIntersection(const TriangleMesh& mesh, double tolerance, bool* complete) {
+  Finder f(mesh, tolerance);
+  auto hit = f.run();
+  if (complete) *complete = f.complete();
+  return hit;
 }
 
-void requireNoSelfIntersection(const TriangleMesh& mesh, const std::string& source, double tolerance) {
-  const auto hit = findSelfIntersection(mesh, tolerance);
-  if (!hit) return;
+bool requireNoSelfIntersection(const TriangleMesh& mesh, const std::string& source, double tolerance) {
+  bool complete = true;
+  const auto hit = findSelfIntersection(mesh, tolerance, &complete);
+  if (!hit) return complete;
   char buf[160];
   std::snprintf(buf, sizeof buf, "the surface intersects itself near (%.6g, %.6g, %.6g)", hit->point.x(),
                 hit->point.y(), hit->point.z());

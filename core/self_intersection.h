@@ -27,10 +27,14 @@ struct SelfIntersection {
 // through the other's plane by more than it: crossings within the input's rounding (a vertex
 // that lies on a face in the file, moved a hair across by float32 rounding far from the
 // origin) are contact, not intersection.
-std::optional<SelfIntersection> findSelfIntersection(const TriangleMesh& mesh, double tolerance = 0);
+// The search stops after about 50 pair tests per triangle (fans of long triangles from one
+// vertex overlap pairwise, which no hierarchy separates); `complete` then says false, and a pair
+// may have gone unseen.
+std::optional<SelfIntersection> findSelfIntersection(const TriangleMesh& mesh, double tolerance = 0,
+                                                     bool* complete = nullptr);
 
 // Throws dg::Error(source, "the surface intersects itself at (x, y, z) ...") when
-// findSelfIntersection finds a pair.
-void requireNoSelfIntersection(const TriangleMesh& mesh, const std::string& source, double tolerance = 0);
+// findSelfIntersection finds a pair; returns whether the search was complete.
+bool requireNoSelfIntersection(const TriangleMesh& mesh, const std::string& source, double tolerance = 0);
 
 }  // namespace dg
