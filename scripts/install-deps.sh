@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages DualGrasp builds and tests with (only those missing);
+# with --run, only what the dualgrasp executable needs (scripts/run-default.sh);
 # with --fuzz, only what the fuzz targets need (clang-14 and its libFuzzer runtime).
 set -euo pipefail
 pkgs=(
@@ -11,6 +12,12 @@ pkgs=(
   # test-only: oracles and the virtual display
   libfcl-dev qhull-bin python3 xvfb xauth
 )
+if [ "${1:-}" = --run ]; then
+  pkgs=(build-essential cmake pkg-config
+        libeigen3-dev libassimp-dev libqhull-dev libboost-dev
+        libimgui-dev libglfw3-dev libegl-dev libepoxy-dev libgl-dev libstb-dev
+        libcli11-dev nlohmann-json3-dev libegl-mesa0 libgl1-mesa-dri)
+fi
 if [ "${1:-}" = --fuzz ]; then
   pkgs=(build-essential cmake clang-14 libclang-rt-14-dev libeigen3-dev libassimp-dev libqhull-dev libboost-dev
         libcli11-dev nlohmann-json3-dev)
