@@ -39,10 +39,22 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
+# Each layer sees only the layers below it: its include directory holds just its own folder
+# (a link to it), so `#include "viewer/..."` from render/ or `#include "render/..."` from core/
+# is a build error. core: core; render: core, render; viewer: + viewer; app: all.
+function(dg_layer_includes target layer)
+  set(dir ${CMAKE_BINARY_DIR}/include/${layer})
+  file(MAKE_DIRECTORY ${dir})
+  if(NOT EXISTS ${dir}/${layer})
+    file(CREATE_LINK ${CMAKE_SOURCE_DIR}/${layer} ${dir}/${layer} SYMBOLIC)
+  endif()
+  target_include_directories(${target} PUBLIC ${dir})
+endfunction()
+
 # ---- core: plain geometry (Eigen, qhull, Boost.Geometry, assimp for import) ----
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/core/*.cpp)
 add_library(dualgrasp_core STATIC ${CORE_SOURCES})
-target_include_directories(dualgrasp_core PUBLIC ${CMAKE_SOURCE_DIR})
+dg_layer_includes(dualgrasp_core core)
 target_link_libraries(dualgrasp_core PUBLIC Eigen3::Eigen Boost::boost Threads::Threads
                       PRIVATE assimp::assimp Qhull::qhull_r nlohmann_json::nlohmann_json)
 target_compile_definitions(dualgrasp_core PUBLIC DUALGRASP_VERSION="${PROJECT_VERSION}")
@@ -69,14 +81,22 @@ if(NOT DUALGRASP_CORE_ONLY)
   add_library(dualgrasp_render STATIC ${RENDER_SOURCES} ${SHADER_CPP})
   target_link_libraries(dualgrasp_render PUBLIC dualgrasp_core PkgConfig::EPOXY PkgConfig::EGL
                         glfw PkgConfig::STB)
+  dg_layer_includes(dualgrasp_render render)
+
+  # ---- viewer: the interactive viewer (the only layer with ImGui and GLFW input) ----
+  file(GLOB VIEWER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/viewer/*.cpp)
+  add_library(dualgrasp_viewer STATIC ${VIEWER_SOURCES})
+  # ImGui (static, backends compiled in) must come before glfw on the link line.
+  target_link_libraries(dualgrasp_viewer PUBLIC PkgConfig::IMGUI dualgrasp_render dualgrasp_core glfw)
+  dg_layer_includes(dualgrasp_viewer viewer)
 
   # ---- app: the dualgrasp executable ----
   file(GLOB APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/app/*.cpp)
   list(FILTER APP_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
   add_library(dualgrasp_app STATIC ${APP_SOURCES})
-  # ImGui (static, backends compiled in) must come before glfw on the link line.
-  target_link_libraries(dualgrasp_app PUBLIC PkgConfig::IMGUI dualgrasp_render dualgrasp_core
-                        nlohmann_json::nlohmann_json CLI11::CLI11 glfw)
+  target_link_libraries(dualgrasp_app PUBLIC dualgrasp_viewer dualgrasp_render dualgrasp_core
+                        nlohmann_json::nlohmann_json CLI11::CLI11)
+  dg_layer_includes(dualgrasp_app app)
   add_executable(dualgrasp ${CMAKE_SOURCE_DIR}/app/main.cpp)
   target_link_libraries(dualgrasp PRIVATE dualgrasp_app)
 endif()

@@ -212,7 +212,9 @@ void addSnapshotCommand(CLI::App& root) {
   cmd->callback([a] {
     render::SnapshotOptions o;
     std::tie(o.width, o.height) = parseSize(a->size);
-    o.view = render::parseViewMode(a->view);
+    const auto view = render::parseViewMode(a->view);
+    if (!view) throw Error("--view", "unknown view '" + a->view + "' (use both, real or dual)");
+    o.view = *view;
     if (!a->camera.empty()) parseCamera(a->camera, o);
     o.samples = a->samples;
     o.real_zoom = a->zoom;
@@ -264,6 +266,11 @@ void addSnapshotCommand(CLI::App& root) {
         choice.pair = *a->pair;
         choice.point = a->point;
         choice.roll_deg = a->roll;
+        if (const auto problem = render::checkPlanChoice(plan, choice)) {
+          using Field = render::PlanChoiceProblem::Field;
+          const Field f = problem->field;
+          throw Error(f == Field::pair ? "--pair" : f == Field::point ? "--point" : "--roll", problem->text);
+        }
         l.overlay = render::planOverlay(l.model, plan, checker, choice).overlay;
       }
       // Highlights first: they are part of the scenes.

@@ -1,19 +1,21 @@
 // `dualgrasp view [FILE] [--script FILE] [--gripper G] [--unit U] [--size WxH] [--no-settings]`:
-// the interactive viewer (app/viewer_app.h). With --script the commands run in the real window
+// the interactive viewer (viewer/viewer.h). With --script the commands run in the real window
 // and the exit status says whether every one met its expectation.
 #include <cstdlib>
 #include <memory>
 #include <regex>
 
 #include "app/commands.h"
-#include "app/viewer_app.h"
+#include "app/gripper_io.h"
+#include "app/plan_json.h"
+#include "viewer/viewer.h"
 #include "core/error.h"
 
 namespace dg::app {
 
 void addViewCommand(CLI::App& root) {
   struct Args {
-    ViewerOptions o;
+    viewer::ViewerOptions o;
     std::string size;
   };
   auto a = std::make_shared<Args>();
@@ -38,7 +40,12 @@ void addViewCommand(CLI::App& root) {
     const char* wayland = std::getenv("WAYLAND_DISPLAY");
     if ((!display || !*display) && (!wayland || !*wayland))
       throw Error("view", "no display (DISPLAY is not set): run it on a desktop, or under `xvfb-run -a`");
-    const int status = runViewer(a->o);
+    a->o.resolve_gripper = [](const std::string& gripper, const std::string& unit, double diagonal,
+                              std::string* note) {
+      return resolveGripper(GripperChoice{gripper, unit}, diagonal, note);
+    };
+    a->o.no_grasp_hints = noGraspHints;
+    const int status = viewer::runViewer(a->o);
     if (status != 0) throw Error("view", "the script did not meet its expectations (see the lines above)");
   });
 }

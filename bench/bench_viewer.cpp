@@ -1,7 +1,7 @@
 // bench_viewer: steady-state frame times of `dualgrasp view` in its real window (not a timed
 // test). Run it under X, e.g. `xvfb-run -a -s "-screen 0 1920x1080x24" build/bin/bench_viewer`.
 //
-// For each model the viewer runs a script with `bench-frames N MODE` (app/viewer_script.h):
+// For each model the viewer runs a script with `bench-frames N MODE` (viewer/script.h):
 //   orbit  the camera turns every frame: both views rendered again (ID pass included)
 //   hover  a different face is hovered every frame: highlight recoloured in place, views redrawn
 //   pick   the cursor sweeps the real view: a one-pixel ID pass, and a redraw when the hover changes

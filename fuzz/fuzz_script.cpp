@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <string>
 
-#include "app/viewer_script.h"
+#include "viewer/script.h"
 #include "core/error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -1,4 +1,6 @@
 #include "render/model_scene.h"
+#include "render/highlight_scene.h"
+#include "render/palette.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,34 +15,7 @@ namespace dg::render {
 
 namespace {
 
-// Palette: one place, so both views and the legends agree.
-const Color kFace{0.74f, 0.79f, 0.86f, 1};
-const Color kEdge{0.13f, 0.15f, 0.20f, 1};
-const Color kConcave{0.92f, 0.36f, 0.04f, 1};
-const Color kVertex{0.20f, 0.21f, 0.26f, 1};
-const Color kTable{0.55f, 0.50f, 0.42f, 0.22f};
-const Color kGrid{0.70f, 0.67f, 0.60f, 1};
-const Color kAxis[3] = {{0.85f, 0.15f, 0.15f, 1}, {0.10f, 0.58f, 0.20f, 1}, {0.15f, 0.30f, 0.90f, 1}};
-const Color kHull{0.35f, 0.60f, 0.95f, 0.16f};
-const Color kHullEdge{0.35f, 0.55f, 0.85f, 1};
-const Color kPair{0.98f, 0.78f, 0.22f, 1};
-const Color kOverlap{0.05f, 0.68f, 0.45f, 0.80f};
-const Color kGrasp{0.85f, 0.08f, 0.60f, 1};
-const Color kGo{0.45f, 0.47f, 0.55f, 0.17f};
-const Color kGi{1.00f, 0.82f, 0.15f, 0.22f};
-const Color kPad{0.82f, 0.18f, 0.18f, 1};
-const Color kGoEdge{0.35f, 0.37f, 0.45f, 1};
-const Color kGiEdge{0.75f, 0.58f, 0.05f, 1};
-const Color kFail{0.95f, 0.03f, 0.03f, 1};
-const Color kPlus{0.12f, 0.38f, 0.92f, 1};
-const Color kMinus{0.96f, 0.45f, 0.08f, 1};
-const Color kDualEdge{0.28f, 0.30f, 0.36f, 1};
-const Color kDualFace{0.55f, 0.62f, 0.80f, 0.14f};
-const Color kPolar{0.25f, 0.72f, 0.42f, 0.20f};
-const Color kPolarEdge{0.15f, 0.55f, 0.30f, 1};
-const Color kTableDual{0.55f, 0.38f, 0.20f, 1};
-const Color kHighlight{0.00f, 0.72f, 0.85f, 1};
-const Color kText{0.05f, 0.05f, 0.10f, 1};
+using namespace palette;  // render/palette.h: one place, so both views and the legends agree.
 
 Color pastel(int i) {
   // Golden-ratio hues: neighbours differ, the same face keeps its colour across runs.
@@ -243,8 +218,8 @@ Scene buildRealScene(const DualModel& m, const Overlay& ov, const RealSceneOptio
       const Face& face = m.faces[size_t(f)];
       Color c = o.face_colors ? pastel(f) : kFace;
       if (contains(pair, f)) c = kPair;
-      if (contains(ov.highlight_faces, f)) c = {0.55f, 0.90f, 0.96f, 1};
-      if (contains(ov.fail_faces, f)) c = {1.0f, 0.45f, 0.42f, 1};
+      if (contains(ov.highlight_faces, f)) c = kHighlightFace;
+      if (contains(ov.fail_faces, f)) c = kFailFace;
       for (int t : face.triangles) {
         const auto& idx = m.mesh.triangles.at(size_t(t));
         TriangleVertex v[3];
@@ -274,7 +249,7 @@ Scene buildRealScene(const DualModel& m, const Overlay& ov, const RealSceneOptio
       ++shown_edges;
       any_concave |= !edge.convex;
       if (fail) addLine(s.lines, a, b, kFail, 4.5f, makeId(IdKind::Edge, e));
-      else if (high) addLine(s.lines, a, b, kHighlight, 4.0f, makeId(IdKind::Edge, e));
+      else if (high) addHighlightEdge(s, m, e);
       else if (!edge.convex) addLine(s.lines, a, b, kConcave, 2.4f, makeId(IdKind::Edge, e));
       else addLine(s.lines, a, b, kEdge, w, makeId(IdKind::Edge, e));
     }
@@ -288,7 +263,7 @@ Scene buildRealScene(const DualModel& m, const Overlay& ov, const RealSceneOptio
       addPoint(s.xray_points, m.vertices[size_t(v)].position, kFail, 6.0f, makeId(IdKind::Vertex, v));
   for (int v : ov.highlight_vertices)
     if (v >= 0 && v < int(m.vertices.size()))
-      addPoint(s.points, m.vertices[size_t(v)].position, kHighlight, 5.5f, makeId(IdKind::Vertex, v));
+      addHighlightVertex(s, m, v);
 
   if (o.table && m.table_dual.allFinite() && m.table_dual.norm() > 0) {
     // Table plane: y = −1/|table_dual| (its dual point lies on −v, §5.5.2), nudged below the
@@ -425,7 +400,7 @@ Scene buildDualScene(const DualModel& m, const Overlay& ov, const DualSceneOptio
     if (p.allFinite()) radius = std::max(radius, p.norm());
   };
 
-  const float pr = nf > 2000 ? 2.0f : nf > 300 ? 3.0f : 4.6f;
+  const float pr = dualPointRadius(nf);
   {
     s.points.reserve(s.points.size() + size_t(nf));
     for (int f = 0; f < nf; ++f) {
@@ -437,7 +412,7 @@ Scene buildDualScene(const DualModel& m, const Overlay& ov, const DualSceneOptio
       if (contains(ov.fail_faces, f)) c = kFail, rad = pr + 2.5f;
       addPoint(s.points, p, c, rad, makeId(IdKind::DualPoint, uint32_t(f)));
       if (contains(ov.highlight_faces, f))
-        addPoint(s.points, p, kHighlight, rad + 3.0f, makeId(IdKind::DualPoint, uint32_t(f)));
+        addHighlightDualPoint(s, p, rad, f);
     }
   }
   if (o.dual_edges) {
@@ -449,7 +424,7 @@ Scene buildDualScene(const DualModel& m, const Overlay& ov, const DualSceneOptio
       if (!keep) continue;
       Vec3 a = show(m.faces.at(size_t(edge.faces[0])).dual), b = show(m.faces.at(size_t(edge.faces[1])).dual);
       if (contains(ov.fail_edges, e)) addLine(s.lines, a, b, kFail, 4.0f, makeId(IdKind::DualEdge, e));
-      else if (contains(ov.highlight_edges, e)) addLine(s.lines, a, b, kHighlight, 3.5f, makeId(IdKind::DualEdge, e));
+      else if (contains(ov.highlight_edges, e)) addHighlightDualEdge(s, a, b, e);
       else addLine(s.lines, a, b, kDualEdge, w, makeId(IdKind::DualEdge, e));
     }
   }
@@ -467,9 +442,7 @@ Scene buildDualScene(const DualModel& m, const Overlay& ov, const DualSceneOptio
     if (v < 0 || v >= int(m.vertices.size())) continue;
     std::vector<Vec3> poly;
     for (int f : m.vertices[size_t(v)].faces) poly.push_back(show(m.faces.at(size_t(f)).dual));
-    addPolygonFan(s.translucent, poly, withAlpha(kHighlight, 0.30f), makeId(IdKind::DualFace, uint32_t(v)));
-    for (size_t i = 0; i < poly.size(); ++i)
-      addLine(s.lines, poly[i], poly[(i + 1) % poly.size()], kHighlight, 3.0f, makeId(IdKind::DualFace, uint32_t(v)));
+    addHighlightDualFace(s, poly, v);
   }
   for (int v : ov.fail_vertices) {
     if (v < 0 || v >= int(m.vertices.size())) continue;

@@ -72,20 +72,28 @@ std::string describeVerdict(const DualModel& m, const PoseVerdict& v) {
   return s;
 }
 
-PlanOverlay planOverlay(const DualModel& m, const PlanResult& plan, const PoseChecker& checker,
-                        const PlanOverlayChoice& c) {
+std::optional<PlanChoiceProblem> checkPlanChoice(const PlanResult& plan, const PlanOverlayChoice& c) {
+  using Field = PlanChoiceProblem::Field;
   const int np = int(plan.pairs.size());
   if (c.pair < 0 || c.pair >= np)
-    throw Error("--pair", "pair " + std::to_string(c.pair) + " does not exist: the plan has " +
-                              std::to_string(np) + " suitable pair" + (np == 1 ? "" : "s") +
-                              (np ? " (0.." + std::to_string(np - 1) + ")" : ""));
-  if (!std::isfinite(c.roll_deg)) throw Error("--roll", "the roll angle must be a finite number of degrees");
+    return PlanChoiceProblem{Field::pair, "pair " + std::to_string(c.pair) + " does not exist: the plan has " +
+                                              std::to_string(np) + " suitable pair" + (np == 1 ? "" : "s") +
+                                              (np ? " (0.." + std::to_string(np - 1) + ")" : "")};
+  if (!std::isfinite(c.roll_deg))
+    return PlanChoiceProblem{Field::roll, "the roll angle must be a finite number of degrees"};
+  const int npt = int(plan.pairs[size_t(c.pair)].points.size());
+  if (c.point < 0 || (npt > 0 && c.point >= npt) || (npt == 0 && c.point != 0))
+    return PlanChoiceProblem{Field::point, "point " + std::to_string(c.point) + " does not exist: pair " +
+                                               std::to_string(c.pair) + " has " + std::to_string(npt) +
+                                               " grasp point" + (npt == 1 ? "" : "s")};
+  return std::nullopt;
+}
+
+PlanOverlay planOverlay(const DualModel& m, const PlanResult& plan, const PoseChecker& checker,
+                        const PlanOverlayChoice& c) {
+  if (const auto problem = checkPlanChoice(plan, c)) throw Error("pose", problem->text);
   const PairResult& pr = plan.pairs[size_t(c.pair)];
   const int npt = int(pr.points.size());
-  if (c.point < 0 || (npt > 0 && c.point >= npt) || (npt == 0 && c.point != 0))
-    throw Error("--point", "point " + std::to_string(c.point) + " does not exist: pair " +
-                               std::to_string(c.pair) + " has " + std::to_string(npt) +
-                               " grasp point" + (npt == 1 ? "" : "s"));
   PlanOverlay out;
   Overlay& ov = out.overlay;
   ov.pair = std::array<int, 2>{pr.fi, pr.fj};

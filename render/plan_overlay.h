@@ -17,6 +17,16 @@ struct PlanOverlayChoice {
   double roll_deg = 0;  // roll about the grasp axis (§4.1), degrees
 };
 
+// What is wrong with a choice for a plan, in the plan's words ("pair 7 does not exist: the plan
+// has 3 suitable pairs (0..2)"), and which of the choice's fields it is about; nullopt when the
+// choice names an existing pair and point and a finite roll. A command line maps `field` to its
+// own option.
+struct PlanChoiceProblem {
+  enum class Field { pair, point, roll } field;
+  std::string text;
+};
+std::optional<PlanChoiceProblem> checkPlanChoice(const PlanResult& plan, const PlanOverlayChoice& choice);
+
 struct PlanOverlay {
   Overlay overlay;
   std::optional<GraspPose> pose;        // unset when the pair has no grasp point
@@ -26,7 +36,7 @@ struct PlanOverlay {
 // The pair's faces highlighted, its overlap polygon on both faces, its grasp points (the chosen
 // one larger), the grasp axis, the gripper at the pose (G_o and G_i translucent, pads opaque;
 // the failing part's box added in red), the offending vertex/edge/face in red and a caption with
-// the verdict in words. Throws dg::Error naming --pair or --point for an index out of range.
+// the verdict in words. Throws dg::Error("pose", checkPlanChoice's text) for a choice it refuses.
 PlanOverlay planOverlay(const DualModel& model, const PlanResult& plan, const PoseChecker& checker,
                         const PlanOverlayChoice& choice);
 

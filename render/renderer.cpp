@@ -235,6 +235,16 @@ GpuScene::GpuScene(const Scene& scene) {
   glBindVertexArray(0);
 }
 
+void GpuScene::updateOpaque(size_t first, const std::vector<TriangleVertex>& vertices) {
+  if (vertices.empty() || opaque.vbo == 0) return;
+  if (first + vertices.size() > size_t(opaque.count))
+    throw Error("renderer", "vertex update past the end of the opaque buffer");
+  glBindBuffer(GL_ARRAY_BUFFER, opaque.vbo);
+  glBufferSubData(GL_ARRAY_BUFFER, GLintptr(first * sizeof(TriangleVertex)),
+                  GLsizeiptr(vertices.size() * sizeof(TriangleVertex)), vertices.data());
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+}
+
 GpuScene::~GpuScene() {
   for (Buffer* b : {&opaque, &translucent, &decals}) release(*b);
   for (Pulled* b : {&lines, &points, &xray_lines, &xray_points}) release(*b);

@@ -50,6 +50,10 @@ public:
     int count = 0;
   };
   Buffer opaque, translucent, decals;
+  // Replaces the opaque vertices [first, first + vertices.size()) on the GPU in place (the
+  // viewer recolours a hovered face without uploading the scene again). The range must lie
+  // within the scene's opaque vertices; the context that made the buffers must be current.
+  void updateOpaque(size_t first, const std::vector<TriangleVertex>& vertices);
   Pulled lines, points, xray_lines, xray_points;
   std::vector<std::pair<int, int>> decal_ranges;  // (first vertex, count) per decal
 };

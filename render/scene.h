@@ -12,7 +12,9 @@
 
 namespace dg::render {
 
-using Color = std::array<float, 4>;  // linear RGBA in [0, 1]
+// RGBA in [0, 1] as written to the 8-bit framebuffer (display values, no sRGB conversion
+// anywhere: shading scales these values directly).
+using Color = std::array<float, 4>;
 
 struct TriangleVertex {
   float position[3];

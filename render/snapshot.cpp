@@ -32,11 +32,11 @@ void validateSnapshotOptions(const SnapshotOptions& o) {
     throw Error("snapshot", "camera elevation must be within -90..90 degrees");
 }
 
-ViewMode parseViewMode(const std::string& t) {
+std::optional<ViewMode> parseViewMode(const std::string& t) {
   if (t == "both") return ViewMode::Both;
   if (t == "real") return ViewMode::Real;
   if (t == "dual") return ViewMode::Dual;
-  throw Error("--view", "unknown view '" + t + "' (use both, real or dual)");
+  return std::nullopt;
 }
 
 SnapshotScenes buildSnapshotScenes(const DualModel& model, const Overlay& overlay,

@@ -58,7 +58,7 @@ Snapshot renderSnapshot(Renderer& renderer, const DualModel& model, const Overla
                         const SnapshotOptions& options,
                         const std::function<void()>& before_resolve = {});
 
-// Parses "both", "real", "dual"; throws dg::Error otherwise.
-ViewMode parseViewMode(const std::string& text);
+// "both", "real", "dual" as a ViewMode; nullopt for any other text.
+std::optional<ViewMode> parseViewMode(const std::string& text);
 
 }  // namespace dg::render

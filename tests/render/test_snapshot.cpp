@@ -5,6 +5,8 @@
 #include <stb_image.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "hand_models.h"
 #include "render/ids.h"
@@ -263,7 +265,7 @@ TEST(Snapshot, RejectsBadSizesBeforeRendering) {
   SnapshotOptions o;
   o.rotation.elevation_deg = 95;
   EXPECT_THROW(validateSnapshotOptions(o), dg::Error);
-  EXPECT_THROW(parseViewMode("left"), dg::Error);
+  EXPECT_FALSE(parseViewMode("left").has_value());
   EXPECT_EQ(parseViewMode("dual"), ViewMode::Dual);
 }
 
@@ -324,20 +326,43 @@ TEST(Snapshot, OverlapPolygonWithHoleIsFilledEvenOdd) {
 }
 
 // Not a check: renders the full-size pictures for a person to look at.
+// The three pictures of the gallery (plain, with the plan overlay, with failures in red; kept
+// for a person to look at when DUALGRASP_RENDER_TEST_OUT is set): each decodes from its PNG at
+// the size asked, is not one uniform colour, and differs from the one before it (the overlay and
+// the failures are drawn).
 TEST(Snapshot, Gallery) {
-  if (!std::getenv("DUALGRASP_RENDER_TEST_OUT")) GTEST_SKIP() << "set DUALGRASP_RENDER_TEST_OUT";
   DG_REQUIRE_GL();
   DualModel m = dg::testing::lPrism();
   Overlay ov = dg::testing::lPrismOverlay(m);
   SnapshotOptions o;
+  o.width = 800;
+  o.height = 400;
   o.rotation = {35, 25};
-  dg::testing::keep(renderSnapshot(*gl().renderer, m, {}, o).frame.color, "gallery_plain");
+  std::vector<std::uint8_t> previous;
+  const auto check = [&](const Image& im, const std::string& name) {
+    dg::testing::keep(im, name);
+    const std::vector<std::uint8_t> png = encodePng(im);
+    int w = 0, h = 0, n = 0;
+    unsigned char* px = stbi_load_from_memory(png.data(), int(png.size()), &w, &h, &n, 3);
+    ASSERT_NE(px, nullptr) << name << ": " << stbi_failure_reason();
+    std::vector<std::uint8_t> rgb(px, px + size_t(w) * size_t(h) * 3);
+    stbi_image_free(px);
+    EXPECT_EQ(w, o.width) << name;
+    EXPECT_EQ(h, o.height) << name;
+    long off_background = 0;  // pixels unlike the top-left corner (background)
+    for (size_t i = 0; i + 2 < rgb.size(); i += 3)
+      off_background += rgb[i] != rgb[0] || rgb[i + 1] != rgb[1] || rgb[i + 2] != rgb[2];
+    EXPECT_GT(off_background, long(w) * h / 50) << name << " is (nearly) uniform";
+    if (!previous.empty()) EXPECT_NE(rgb, previous) << name << " equals the picture before it";
+    previous = rgb;
+  };
+  check(renderSnapshot(*gl().renderer, m, {}, o).frame.color, "gallery_plain");
   o.real.hull = true;
-  dg::testing::keep(renderSnapshot(*gl().renderer, m, ov, o).frame.color, "gallery_overlay");
+  check(renderSnapshot(*gl().renderer, m, ov, o).frame.color, "gallery_overlay");
   ov.fail_vertices = {2};
   ov.fail_edges = {0};
   ov.fail_gripper = {0};
   ov.caption = "pose rejected: vertex 2 inside G_o (hand-made example)";
   o.real.face_colors = true;
-  dg::testing::keep(renderSnapshot(*gl().renderer, m, ov, o).frame.color, "gallery_fail");
+  check(renderSnapshot(*gl().renderer, m, ov, o).frame.color, "gallery_fail");
 }

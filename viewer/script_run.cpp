@@ -1,12 +1,12 @@
-// The viewer's script commands (app/viewer_script.h), run one per frame in the real window.
+// The viewer's script commands (viewer/script.h), run one per frame in the real window.
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 
-#include "app/viewer_app.h"
+#include "viewer/viewer.h"
 #include "core/error.h"
 
-namespace dg::app {
+namespace dg::viewer {
 
 namespace fs = std::filesystem;
 
@@ -198,7 +198,7 @@ void Viewer::runCommand(const ScriptCommand& c) {
     setView(scriptNumber(c, 0), scriptNumber(c, 1));
   } else if (v == "orbit") {
     // A left drag of DX, DY pixels starting at the real view's centre.
-    const auto& r = view_rect_[0];
+    const auto& r = views_[0].rect;
     const double cx = r[0] + 0.5 * r[2], cy = r[1] + 0.5 * r[3];
     orbitDrag(0, cx, cy, cx + scriptNumber(c, 0), cy + scriptNumber(c, 1));
   } else if (v == "rotation-mode" || v == "expect-rotation-mode") {
@@ -229,4 +229,4 @@ void Viewer::runCommand(const ScriptCommand& c) {
   }
 }
 
-}  // namespace dg::app
+}  // namespace dg::viewer

@@ -1,4 +1,4 @@
-#include "app/viewer_script.h"
+#include "viewer/script.h"
 
 #include <cmath>
 #include <fstream>
@@ -8,7 +8,7 @@
 #include "core/error.h"
 #include "core/input_file.h"
 
-namespace dg::app {
+namespace dg::viewer {
 
 namespace {
 
@@ -113,4 +113,4 @@ double scriptNumber(const ScriptCommand& c, size_t arg) {
   throw Error("line " + std::to_string(c.line), "'" + c.verb + "': expected a number, got '" + s + "'");
 }
 
-}  // namespace dg::app
+}  // namespace dg::viewer

@@ -16,12 +16,12 @@
 #include <thread>
 #include <vector>
 
-#include "app/viewer_state.h"
+#include "viewer/settings.h"
 #include "core/dual_model.h"
 #include "core/mesh.h"
 #include "render/model_scene.h"
 
-namespace dg::app {
+namespace dg::viewer {
 
 class ModelLoader {
 public:
@@ -77,4 +77,4 @@ private:
   double started_ = 0;
 };
 
-}  // namespace dg::app
+}  // namespace dg::viewer

@@ -1,4 +1,4 @@
-#include "app/viewer_loader.h"
+#include "viewer/loader.h"
 
 #include <sys/resource.h>
 #include <sys/syscall.h>
@@ -7,7 +7,7 @@
 #include <chrono>
 #include <exception>
 
-namespace dg::app {
+namespace dg::viewer {
 
 namespace {
 double now() {
@@ -96,4 +96,4 @@ void ModelLoader::reap() {
   }
 }
 
-}  // namespace dg::app
+}  // namespace dg::viewer

@@ -1,6 +1,6 @@
 // The viewer's window, model/planner state changes, input, cameras and frame loop. The panels
-// are in viewer_panels.cpp, the script commands in viewer_script_run.cpp.
-#include "app/viewer_app.h"
+// are in panels.cpp, the script commands in script_run.cpp.
+#include "viewer/viewer.h"
 
 #include "render/gl.h"  // before GLFW: the GL loader's header must come first
 
@@ -19,14 +19,14 @@
 #include <fstream>
 #include <iostream>
 
-#include "app/gripper_io.h"
 #include "core/error.h"
 #include "core/output_file.h"
 #include "render/ids.h"
 #include "render/image.h"
 #include "render/model_scene.h"
+#include "render/palette.h"
 
-namespace dg::app {
+namespace dg::viewer {
 
 namespace fs = std::filesystem;
 
@@ -152,7 +152,7 @@ Viewer::~Viewer() {
     ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();
   }
-  for (int v = 0; v < 2; ++v) gpu_[v].reset(), lit_gpu_[v].reset();
+  for (int v = 0; v < 2; ++v) views_[v].gpu.reset(), views_[v].lit_gpu.reset();
   pick_renderer_.reset();
   renderer_.reset();
 }
@@ -189,7 +189,9 @@ void Viewer::pollLoad() {
   path_ = out->request.path;
   mesh_ = std::move(out->mesh);
   model_options_ = out->request.model;
-  open_buffer_ = path_;
+  // The field is for the next file: the loaded one is named (file name only) under it, and a
+  // folder of this machine never shows in a shared screenshot.
+  open_buffer_.clear();
   prebuilt_ = std::move(out->scenes);
   prebuilt_model_ = out->model;
   prebuilt_toggles_ = out->request.scenes.value_or(DisplayToggles{});
@@ -217,9 +219,9 @@ bool Viewer::rebuildModel(const ModelOptions& mo, std::string* why) {
     auto m = std::make_shared<const DualModel>(buildDualModel(*mesh_, mo));
     model_options_ = mo;
     const bool keep_camera = true;
-    const auto zoom = zoom_;
+    const std::array<double, 2> zoom{views_[0].zoom, views_[1].zoom};
     setModel(std::move(m));
-    if (keep_camera) zoom_ = zoom;
+    if (keep_camera) views_[0].zoom = zoom[0], views_[1].zoom = zoom[1];
     error_.clear();
     return true;
   } catch (const std::exception& e) {
@@ -245,8 +247,7 @@ void Viewer::setModel(std::shared_ptr<const DualModel> m) {
   view_hover_ = table_hover_ = selected_ = {};
   forced_hover_.reset();
   playing_ = false;
-  target_ = {Vec3::Zero(), Vec3::Zero()};
-  zoom_ = {1, 1};
+  for (View& v : views_) v.target = Vec3::Zero(), v.zoom = 1;
   radius_valid_ = false;
   scenes_dirty_ = pose_dirty_ = true;
   resolveGripperChoice();
@@ -254,9 +255,11 @@ void Viewer::setModel(std::shared_ptr<const DualModel> m) {
 
 void Viewer::resolveGripperChoice() {
   try {
-    GripperChoice c{settings_.gripper, settings_.unit};
     gripper_note_.clear();
-    gripper_ = resolveGripper(c, model_ ? model_->diagonal : 1.0, &gripper_note_);
+    const double diagonal = model_ ? model_->diagonal : 1.0;
+    gripper_ = options_.resolve_gripper
+                   ? options_.resolve_gripper(settings_.gripper, settings_.unit, diagonal, &gripper_note_)
+                   : defaultGripper(diagonal);
   } catch (const std::exception& e) {
     error_ = e.what();
     gripper_ = defaultGripper(model_ ? model_->diagonal : 1.0);
@@ -334,7 +337,7 @@ void Viewer::updatePose() {
 void Viewer::rebuildScenes() {
   scenes_dirty_ = false;
   if (!model_) {
-    scene_[0] = scene_[1] = render::Scene{};
+    views_[0].scene = views_[1].scene = render::Scene{};
   } else {
     // The highlight is left out: applyHighlight draws it on top, so a hover never rebuilds this.
     render::Overlay ov;
@@ -344,11 +347,11 @@ void Viewer::rebuildScenes() {
     const render::DualSceneOptions dop = dualSceneOptions(t);
     if (prebuilt_ && prebuilt_model_ == model_ && prebuilt_toggles_ == t && !planMatchesModel()) {
       // Built by the loader's thread for this model and these toggles, without a plan overlay.
-      scene_[0] = std::move((*prebuilt_)[0]);
-      scene_[1] = std::move((*prebuilt_)[1]);
+      views_[0].scene = std::move((*prebuilt_)[0]);
+      views_[1].scene = std::move((*prebuilt_)[1]);
     } else {
-      scene_[0] = render::buildRealScene(*model_, ov, realSceneOptions(t));
-      scene_[1] = render::buildDualScene(*model_, ov, dop);
+      views_[0].scene = render::buildRealScene(*model_, ov, realSceneOptions(t));
+      views_[1].scene = render::buildDualScene(*model_, ov, dop);
     }
     // The dual test behind each failed criterion (§5.5.1 palm/finger plane, §5.5.2 table): the
     // position vector of the plane's dual point, whose crossing of an object vertex's dual
@@ -359,14 +362,14 @@ void Viewer::rebuildScenes() {
       auto vector = [&](const Vec3& dual, const std::string& text) {
         if (!std::isfinite(dual.norm()) || dual.norm() == 0) return;
         const Vec3 p = render::compressDual(dual, r0);
-        render::addLine(scene_[1].xray_lines, Vec3::Zero(), p, red, 3.0f, render::makeId(render::IdKind::Axis, 4));
-        render::addPoint(scene_[1].xray_points, p, red, 6.0f, render::makeId(render::IdKind::Axis, 4));
+        render::addLine(views_[1].scene.xray_lines, Vec3::Zero(), p, red, 3.0f, render::makeId(render::IdKind::Axis, 4));
+        render::addPoint(views_[1].scene.xray_points, p, red, 6.0f, render::makeId(render::IdKind::Axis, 4));
         render::Label l;
         l.position = p;
         l.text = text;
         l.color = red;
         l.offset_x = 8;
-        scene_[1].labels.push_back(l);
+        views_[1].scene.labels.push_back(l);
       };
       const CriterionResult& c3 = report_.criteria[2];
       if (!c3.passed && c3.has_offense && c3.offense.part != GripperPart::none) {
@@ -383,23 +386,23 @@ void Viewer::rebuildScenes() {
       if (!c4.passed && c4.has_offense) vector(model_->table_dual, "table T'");
     }
     if (!t.legend)
-      for (auto& s : scene_) s.legend.clear(), s.notes.clear();
+      for (View& v : views_) v.scene.legend.clear(), v.scene.notes.clear();
   }
   prebuilt_.reset();
   prebuilt_model_.reset();
   if (!radius_valid_) {
-    radius_ = {scene_[0].radius, scene_[1].radius};
+    for (View& v : views_) v.radius = v.scene.radius;
     radius_valid_ = true;
   }
   for (int v = 0; v < 2; ++v) {
-    gpu_[size_t(v)] = std::make_unique<render::GpuScene>(scene_[v]);
-    legend_size_[v] = scene_[v].legend.size();
+    views_[size_t(v)].gpu = std::make_unique<render::GpuScene>(views_[v].scene);
+    views_[v].legend_size = views_[v].scene.legend.size();
   }
-  face_runs_ = faceRuns(scene_[0]);
+  face_runs_ = faceRuns(views_[0].scene);
   ++scene_gen_;
   labels_need_ids_ = false;
-  for (const auto& sc : scene_)
-    for (const render::Label& l : sc.labels) labels_need_ids_ |= l.anchor != 0;
+  for (const View& v : views_)
+    for (const render::Label& l : v.scene.labels) labels_need_ids_ |= l.anchor != 0;
   // The new buffers hold the base colours: the highlight is applied again from scratch.
   lit_faces_.clear();
   lit_links_ = {Link{-2, -2, -2}};
@@ -407,22 +410,19 @@ void Viewer::rebuildScenes() {
 }
 
 void Viewer::recolourFaces(const std::vector<int>& faces, bool lit) {
-  if (!gpu_[0] || faces.empty()) return;
-  const render::Color c = highlightFaceColor();
+  if (!views_[0].gpu || faces.empty()) return;
+  const render::Color c = render::palette::kHighlightFace;
   std::vector<render::TriangleVertex> buf;
-  glBindBuffer(GL_ARRAY_BUFFER, gpu_[0]->opaque.vbo);
   for (int f : faces) {
     const auto [b, e] = runsOf(face_runs_, f);
     for (size_t k = b; k < e; ++k) {
       const FaceRun& r = face_runs_[k];
-      buf.assign(scene_[0].opaque.begin() + r.first, scene_[0].opaque.begin() + r.first + r.count);
+      buf.assign(views_[0].scene.opaque.begin() + r.first, views_[0].scene.opaque.begin() + r.first + r.count);
       if (lit)
         for (auto& v : buf) std::copy(c.begin(), c.end(), v.color);
-      glBufferSubData(GL_ARRAY_BUFFER, GLintptr(size_t(r.first) * sizeof(render::TriangleVertex)),
-                      GLsizeiptr(buf.size() * sizeof(render::TriangleVertex)), buf.data());
+      views_[0].gpu->updateOpaque(size_t(r.first), buf);
     }
   }
-  glBindBuffer(GL_ARRAY_BUFFER, 0);
 }
 
 void Viewer::applyHighlight(const std::vector<Link>& links) {
@@ -432,24 +432,24 @@ void Viewer::applyHighlight(const std::vector<Link>& links) {
   recolourFaces(lit_faces_, false);
   lit_faces_.clear();
   for (int v = 0; v < 2; ++v) {
-    lit_scene_[v] = render::Scene{};
-    lit_gpu_[v].reset();
-    scene_[v].legend.resize(std::min(scene_[v].legend.size(), legend_size_[v]));
+    views_[v].lit_scene = render::Scene{};
+    views_[v].lit_gpu.reset();
+    views_[v].scene.legend.resize(std::min(views_[v].scene.legend.size(), views_[v].legend_size));
   }
   if (!model_ || links.empty()) return;
   const DisplayToggles& t = settings_.display;
   render::DualSceneOptions dop;
   dop.dual_edges = t.dual_edges;
   dop.compress = t.compress;
-  HighlightScenes h = highlightScenes(*model_, base_overlay_, links, dop);
+  render::HighlightScenes h = highlightScenes(*model_, base_overlay_, links, dop);
   lit_faces_ = highlightedFaces(base_overlay_, links);
   recolourFaces(lit_faces_, true);
-  lit_scene_[0] = std::move(h.real);
-  lit_scene_[1] = std::move(h.dual);
+  views_[0].lit_scene = std::move(h.real);
+  views_[1].lit_scene = std::move(h.dual);
   for (int v = 0; v < 2; ++v) {
-    lit_gpu_[v] = std::make_unique<render::GpuScene>(lit_scene_[v]);
+    views_[v].lit_gpu = std::make_unique<render::GpuScene>(views_[v].lit_scene);
     if (h.any && t.legend)
-      scene_[v].legend.push_back({{0.00f, 0.72f, 0.85f, 1}, "highlighted",
+      views_[v].scene.legend.push_back({render::palette::kHighlight, "highlighted",
                                   v == 0 ? render::LegendEntry::Shape::Swatch : render::LegendEntry::Shape::Dot});
   }
 }
@@ -457,11 +457,11 @@ void Viewer::applyHighlight(const std::vector<Link>& links) {
 // ---- cameras --------------------------------------------------------------------------------
 
 render::Camera Viewer::camera(int v) const {
-  const auto& r = view_rect_[size_t(v)];
+  const auto& r = views_[size_t(v)].rect;
   const double aspect = double(std::max(r[2], 1.0f)) / std::max(r[3], 1.0f);
-  const double radius = radius_[size_t(v)] > 0 ? radius_[size_t(v)] : 1;
-  render::Camera c = render::fitCamera(rotation_, radius, aspect, zoom_[size_t(v)]);
-  c.target = target_[size_t(v)];
+  const double radius = views_[size_t(v)].radius > 0 ? views_[size_t(v)].radius : 1;
+  render::Camera c = render::fitCamera(rotation_, radius, aspect, views_[size_t(v)].zoom);
+  c.target = views_[size_t(v)].target;
   const double t = c.target.norm();
   c.near_plane = std::max(c.distance - 3 * radius - t, c.distance * 1e-3);
   c.far_plane = c.distance + 3 * radius + t;
@@ -469,8 +469,7 @@ render::Camera Viewer::camera(int v) const {
 }
 
 void Viewer::fit() {
-  zoom_ = {1, 1};
-  target_ = {Vec3::Zero(), Vec3::Zero()};
+  for (View& v : views_) v.zoom = 1, v.target = Vec3::Zero();
 }
 
 void Viewer::setView(double azimuth_deg, double elevation_deg) {
@@ -488,7 +487,7 @@ void Viewer::setRotationMode(render::RotationMode mode) {
 
 void Viewer::orbitDrag(int v, double x0, double y0, double x1, double y1) {
   if (v < 0 || v > 1) return;
-  const auto& r = view_rect_[size_t(v)];
+  const auto& r = views_[size_t(v)].rect;
   rotation_ = render::orbit(rotation_, x0 - r[0], y0 - r[1], x1 - r[0], y1 - r[1], r[2], r[3]);
 }
 
@@ -499,13 +498,13 @@ void Viewer::layout(int ww, int wh) {
   const float x0 = panel_w_, w = std::max(float(ww) - x0, 2.0f);
   const float top = menu_h_, h = std::max(float(wh) - top, 2.0f);
   split_x_ = x0 + std::clamp(settings_.split, 0.1f, 0.9f) * w;
-  view_rect_[0] = {x0, top, std::max(split_x_ - x0 - 2, 1.0f), h};
-  view_rect_[1] = {split_x_ + 2, top, std::max(x0 + w - split_x_ - 2, 1.0f), h};
+  views_[0].rect = {x0, top, std::max(split_x_ - x0 - 2, 1.0f), h};
+  views_[1].rect = {split_x_ + 2, top, std::max(x0 + w - split_x_ - 2, 1.0f), h};
 }
 
 int Viewer::viewAt(double x, double y) const {
   for (int v = 0; v < 2; ++v) {
-    const auto& r = view_rect_[size_t(v)];
+    const auto& r = views_[size_t(v)].rect;
     if (x >= r[0] && x < r[0] + r[2] && y >= r[1] && y < r[1] + r[3]) return v;
   }
   return -1;
@@ -519,17 +518,17 @@ void Viewer::onScroll(double dy) {
   if (v < 0 || dy == 0) return;
   // Zoom toward the point under the cursor on the target's plane: it stays under the cursor.
   const render::Camera c = camera(v);
-  const auto& r = view_rect_[size_t(v)];
+  const auto& r = views_[size_t(v)].rect;
   const double k = std::pow(1.15, dy);
   const double tan_half = std::tan(0.5 * c.fov_y_deg * M_PI / 180.0);
   const double px = (2 * (x - r[0]) / r[2] - 1) * tan_half * (r[2] / r[3]);
   const double py = (1 - 2 * (y - r[1]) / r[3]) * tan_half;
   const Eigen::Matrix4f V = c.view();
   const Vec3 right = V.block<1, 3>(0, 0).transpose().cast<double>(), up = V.block<1, 3>(1, 0).transpose().cast<double>();
-  const double new_zoom = std::clamp(zoom_[size_t(v)] * k, 0.05, 500.0);
-  const double kk = new_zoom / zoom_[size_t(v)];
-  target_[size_t(v)] += c.distance * (1 - 1 / kk) * (px * right + py * up);
-  zoom_[size_t(v)] = new_zoom;
+  const double new_zoom = std::clamp(views_[size_t(v)].zoom * k, 0.05, 500.0);
+  const double kk = new_zoom / views_[size_t(v)].zoom;
+  views_[size_t(v)].target += c.distance * (1 - 1 / kk) * (px * right + py * up);
+  views_[size_t(v)].zoom = new_zoom;
 }
 
 void Viewer::onDrop(const std::string& path) { openFile(path); }
@@ -571,11 +570,11 @@ void Viewer::handleMouse() {
       orbitDrag(drag_view_, x - dx, y - dy, x, y);
     } else {  // pan this view
       const render::Camera c = camera(drag_view_);
-      const auto& r = view_rect_[size_t(drag_view_)];
+      const auto& r = views_[size_t(drag_view_)].rect;
       const double per_px = 2 * c.distance * std::tan(0.5 * c.fov_y_deg * M_PI / 180.0) / r[3];
       const Eigen::Matrix4f V = c.view();
       const Vec3 rt = V.block<1, 3>(0, 0).transpose().cast<double>(), up = V.block<1, 3>(1, 0).transpose().cast<double>();
-      target_[size_t(drag_view_)] += per_px * (-dx * rt + dy * up);
+      views_[size_t(drag_view_)].target += per_px * (-dx * rt + dy * up);
     }
   }
   if (near_split || dragging_split_) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
@@ -607,7 +606,7 @@ void Viewer::handleMouse() {
 }
 
 render::Viewport Viewer::viewport(int v) const {
-  const auto& r = view_rect_[size_t(v)];
+  const auto& r = views_[size_t(v)].rect;
   render::Viewport vp{int(std::lround(r[0] * fb_scale_)), int(std::lround(r[1] * fb_scale_)),
                       int(std::lround(r[2] * fb_scale_)), int(std::lround(r[3] * fb_scale_))};
   vp.width = std::max(1, std::min(vp.width, fb_w_ - vp.x));
@@ -617,7 +616,7 @@ render::Viewport Viewer::viewport(int v) const {
 
 std::uint32_t Viewer::pickId(double x, double y) {
   const int v = viewAt(x, y);
-  if (v < 0 || !gpu_[size_t(v)]) return 0;
+  if (v < 0 || !views_[size_t(v)].gpu) return 0;
   const int px = int(x * fb_scale_), py = int(y * fb_scale_);
   // The last frame's ID pass when it shows the views as they are now (small models, whose
   // labels need it anyway).
@@ -632,8 +631,8 @@ std::uint32_t Viewer::pickId(double x, double y) {
   vp.x -= px;
   vp.y -= py;
   const render::Camera cam = camera(v);
-  std::vector<render::ViewDraw> draws = {{&scene_[v], gpu_[size_t(v)].get(), cam, vp}};
-  if (lit_gpu_[size_t(v)]) draws.push_back({&lit_scene_[v], lit_gpu_[size_t(v)].get(), cam, vp});
+  std::vector<render::ViewDraw> draws = {{&views_[v].scene, views_[size_t(v)].gpu.get(), cam, vp}};
+  if (views_[size_t(v)].lit_gpu) draws.push_back({&views_[v].lit_scene, views_[size_t(v)].lit_gpu.get(), cam, vp});
   render::FrameOptions fo;
   fo.width = fo.height = 1;
   fo.samples = 1;
@@ -702,8 +701,8 @@ std::vector<double> Viewer::viewKey() const {
   const Eigen::Matrix3d rot = rotation_.worldToEye();
   k.insert(k.end(), rot.data(), rot.data() + 9);
   for (int v = 0; v < 2; ++v) {
-    k.insert(k.end(), {zoom_[size_t(v)], radius_[size_t(v)], target_[size_t(v)].x(), target_[size_t(v)].y(), target_[size_t(v)].z()});
-    for (float x : view_rect_[size_t(v)]) k.push_back(x);
+    k.insert(k.end(), {views_[size_t(v)].zoom, views_[size_t(v)].radius, views_[size_t(v)].target.x(), views_[size_t(v)].target.y(), views_[size_t(v)].target.z()});
+    for (float x : views_[size_t(v)].rect) k.push_back(x);
   }
   return k;
 }
@@ -721,9 +720,9 @@ void Viewer::renderFrame() {
     for (int v = 0; v < 2; ++v) {
       const render::Viewport vp = viewport(v);
       const render::Camera cam = camera(v);
-      draws.push_back({&scene_[v], gpu_[size_t(v)].get(), cam, vp});
+      draws.push_back({&views_[v].scene, views_[size_t(v)].gpu.get(), cam, vp});
       // The highlight after its view, same viewport and camera: equal depths pass (GL_LEQUAL).
-      if (lit_gpu_[size_t(v)]) draws.push_back({&lit_scene_[v], lit_gpu_[size_t(v)].get(), cam, vp});
+      if (views_[size_t(v)].lit_gpu) draws.push_back({&views_[v].lit_scene, views_[size_t(v)].lit_gpu.get(), cam, vp});
     }
     render::FrameOptions fo;
     fo.width = fb_w_;
@@ -744,7 +743,7 @@ void Viewer::renderFrame() {
     frame_.color = std::move(f.color);
     frame_.views.clear();
     for (size_t i = 0; i < draws.size(); ++i)
-      if (draws[i].scene == &scene_[0] || draws[i].scene == &scene_[1]) frame_.views.push_back(f.views[i]);
+      if (draws[i].scene == &views_[0].scene || draws[i].scene == &views_[1].scene) frame_.views.push_back(f.views[i]);
     view_dirty_ = false;
     ui_in_resolved_ = capture;
     ids_key_.clear();
@@ -789,12 +788,12 @@ void Viewer::benchStep() {
   const int k = b.done;
   if (b.mode == "orbit") {
     // A drag of a few pixels across the real view's middle (turntable: 1.5 degrees azimuth).
-    const auto& r = view_rect_[0];
+    const auto& r = views_[0].rect;
     const double cx = r[0] + 0.5 * r[2], cy = r[1] + 0.5 * r[3];
     orbitDrag(0, cx, cy, cx - 3.75, cy);
   } else if (b.mode == "pick") {
     // The cursor sweeps the real view's middle row, left to right, over the timed frames.
-    const auto& r = view_rect_[0];
+    const auto& r = views_[0].rect;
     const double t = double(k) / double(std::max(1, b.frames + b.warmup - 1));
     bench_cursor_ = std::array<double, 2>{r[0] + r[2] * (0.1 + 0.8 * t), r[1] + 0.5 * r[3]};
   } else if (b.mode == "hover" && model_) {
@@ -921,4 +920,4 @@ int runViewer(const ViewerOptions& options) {
   return v.run();
 }
 
-}  // namespace dg::app
+}  // namespace dg::viewer

@@ -1,4 +1,4 @@
-#include "app/viewer_planner.h"
+#include "viewer/planner_job.h"
 
 #include <sys/resource.h>
 #include <sys/syscall.h>
@@ -9,7 +9,7 @@
 
 #include "core/error.h"
 
-namespace dg::app {
+namespace dg::viewer {
 
 namespace {
 double now() {
@@ -75,4 +75,4 @@ std::optional<PlannerJob::Outcome> PlannerJob::take() {
   return out;
 }
 
-}  // namespace dg::app
+}  // namespace dg::viewer

@@ -11,7 +11,7 @@
 
 #include "core/planner.h"
 
-namespace dg::app {
+namespace dg::viewer {
 
 class PlannerJob {
 public:
@@ -52,4 +52,4 @@ private:
   std::atomic<double> finished_{-1};
 };
 
-}  // namespace dg::app
+}  // namespace dg::viewer

@@ -8,11 +8,10 @@
 #include <filesystem>
 #include <numeric>
 
-#include "app/plan_json.h"
-#include "app/viewer_app.h"
+#include "viewer/viewer.h"
 #include "core/error.h"
 
-namespace dg::app {
+namespace dg::viewer {
 
 namespace fs = std::filesystem;
 
@@ -159,7 +158,8 @@ void Viewer::panelModel() {
     return;
   }
   const DualModel& m = *model_;
-  ImGui::TextWrapped("%s", path_.c_str());
+  // The file name only: the folder is the user's machine, not the model (and screenshots are shared).
+  ImGui::TextWrapped("%s", std::filesystem::path(path_).filename().string().c_str());
   ImGui::Text("faces %zu  vertices %zu  edges %zu", m.faces.size(), m.vertices.size(), m.edges.size());
   ImGui::Text("%s, volume %.4g, diagonal %.4g", m.convex ? "convex" : "concave", m.volume, m.diagonal);
   if (m.bodies > 1) {
@@ -306,9 +306,9 @@ void Viewer::panelDisplay() {
   const bool az_moved = ImGui::SliderFloat("azimuth", &az, -180, 180, "%.0f deg");
   const bool el_moved = ImGui::SliderFloat("elevation", &el, -89, 89, "%.0f deg");
   if (az_moved || el_moved) setView(az, el);
-  float z0 = float(zoom_[0]), z1 = float(zoom_[1]);
-  if (ImGui::SliderFloat("real zoom", &z0, 0.1f, 20, "%.2f", ImGuiSliderFlags_Logarithmic)) zoom_[0] = z0;
-  if (ImGui::SliderFloat("dual zoom", &z1, 0.1f, 20, "%.2f", ImGuiSliderFlags_Logarithmic)) zoom_[1] = z1;
+  float z0 = float(views_[0].zoom), z1 = float(views_[1].zoom);
+  if (ImGui::SliderFloat("real zoom", &z0, 0.1f, 20, "%.2f", ImGuiSliderFlags_Logarithmic)) views_[0].zoom = z0;
+  if (ImGui::SliderFloat("dual zoom", &z1, 0.1f, 20, "%.2f", ImGuiSliderFlags_Logarithmic)) views_[1].zoom = z1;
   if (ImGui::Button("Fit (F)")) fit();
   // 4x MSAA costs a software rasterizer (llvmpipe) most of a frame: "auto" gives it 1x.
   static const int counts[] = {0, 1, 2, 4, 8};
@@ -440,7 +440,8 @@ void Viewer::panelPlanner() {
     ImGui::Text("%s (%d)", reasonName(r), reasonCriterion(r));
   }
   // The same lines as `dualgrasp plan` prints when nothing is valid.
-  for (const std::string& h : noGraspHints(*plan_model_, plan_gripper_, settings_.unit, c)) {
+  if (!options_.no_grasp_hints) return;
+  for (const std::string& h : options_.no_grasp_hints(*plan_model_, plan_gripper_, settings_.unit, c)) {
     ImGui::PushStyleColor(ImGuiCol_Text, kBad);
     ImGui::TextWrapped("why: %s", h.c_str());
     ImGui::PopStyleColor();
@@ -608,7 +609,7 @@ void Viewer::drawViewOverlays() {
   ImGui::GetBackgroundDrawList()->AddRectFilled(ImVec2(split_x_ - 2, menu_h_), ImVec2(split_x_ + 2, ImGui::GetIO().DisplaySize.y),
                                                 IM_COL32(190, 190, 195, 255));
   if (!model_) {
-    const auto& r = view_rect_[0];
+    const auto& r = views_[0].rect;
     ImGui::SetNextWindowPos(ImVec2(r[0] + 20, r[1] + 40), ImGuiCond_Always);
     ImGui::Begin("##empty", nullptr, fl);
     ImGui::Text("No model. Type a path in the Model panel, drop a file here,\nor pick File > Bundled models. H: help");
@@ -616,7 +617,7 @@ void Viewer::drawViewOverlays() {
   }
   if (loader_.pending()) {
     // The previous model stays drawn (and usable) until the new one is in.
-    const auto& r = view_rect_[0];
+    const auto& r = views_[0].rect;
     ImGui::SetNextWindowPos(ImVec2(r[0] + 12, r[1] + r[3] - 12), ImGuiCond_Always, ImVec2(0, 1));
     ImGui::SetNextWindowBgAlpha(0.9f);
     ImGui::Begin("##loading", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoMove |
@@ -627,12 +628,12 @@ void Viewer::drawViewOverlays() {
     ImGui::End();
   }
   if (!error_.empty()) {
-    const auto& r = view_rect_[0];
+    const auto& r = views_[0].rect;
     ImGui::SetNextWindowPos(ImVec2(r[0] + 12, r[1] + 34), ImGuiCond_Always);
-    ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(view_rect_[0][2] + view_rect_[1][2] - 30, 400));
+    ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(views_[0].rect[2] + views_[1].rect[2] - 30, 400));
     ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(1.0f, 0.90f, 0.88f, 0.96f));
     ImGui::Begin("##error", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings);
-    ImGui::PushTextWrapPos(view_rect_[0][2] + view_rect_[1][2] - 60);
+    ImGui::PushTextWrapPos(views_[0].rect[2] + views_[1].rect[2] - 60);
     ImGui::TextColored(kBad, "Error: %s", error_.c_str());
     ImGui::PopTextWrapPos();
     if (ImGui::SmallButton("dismiss (Esc)")) error_.clear();
@@ -640,7 +641,7 @@ void Viewer::drawViewOverlays() {
     ImGui::PopStyleColor();
   }
   if (!message_.empty() || planMatchesModel()) {
-    const auto& r = view_rect_[1];
+    const auto& r = views_[1].rect;
     ImGui::SetNextWindowPos(ImVec2(r[0] + r[2] - 8, r[1] + r[3] - 8), ImGuiCond_Always, ImVec2(1, 1));
     ImGui::SetNextWindowBgAlpha(0.0f);
     ImGui::Begin("##status", nullptr, fl);
@@ -652,7 +653,7 @@ void Viewer::drawViewOverlays() {
   if (model_ && !tip.empty()) {
     if (forced_hover_) {
       // Scripts have no mouse: pin the tooltip in the dual view's lower left corner.
-      const auto& r = view_rect_[1];
+      const auto& r = views_[1].rect;
       ImGui::SetNextWindowPos(ImVec2(r[0] + 12, r[1] + r[3] - 12), ImGuiCond_Always, ImVec2(0, 1));
       ImGui::Begin("##pinned", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
                                             ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoInputs);
@@ -704,4 +705,4 @@ void Viewer::drawHelp() {
   ImGui::End();
 }
 
-}  // namespace dg::app
+}  // namespace dg::viewer

@@ -7,14 +7,18 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "app/viewer_loader.h"
-#include "app/viewer_planner.h"
-#include "app/viewer_script.h"
-#include "app/viewer_state.h"
+#include "viewer/loader.h"
+#include "viewer/planner_job.h"
+#include "viewer/script.h"
+#include "viewer/linking.h"
+#include "viewer/overlays.h"
+#include "viewer/settings.h"
+#include "viewer/stepping.h"
 #include "core/error.h"
 #include "render/ids.h"
+#include "render/palette.h"
 
-namespace dg::app {
+namespace dg::viewer {
 namespace {
 
 const std::string kAssets = std::string(DUALGRASP_SOURCE_DIR) + "/assets/";
@@ -361,7 +365,7 @@ TEST(ViewerModelLoader, LoadsInTheBackgroundAndKeepsOnlyTheLatest) {
 TEST(ViewerHighlight, MatchesWhatTheSceneBuildersDraw) {
   const DualModel m = loadDualModel(kAssets + "fig1-offcentre-notch.obj");
   const render::DualSceneOptions dop;
-  const render::Color hc{0.00f, 0.72f, 0.85f, 1};
+  const render::Color hc = render::palette::kHighlight;
   auto isHigh = [&](const float* c) { return std::abs(c[0] - hc[0]) + std::abs(c[1] - hc[1]) + std::abs(c[2] - hc[2]) < 1e-6f; };
   auto lineKey = [](const render::LineInstance& l) {
     return std::vector<double>{l.a[0], l.a[1], l.a[2], l.b[0], l.b[1], l.b[2], l.width, double(l.id), l.color[3]};
@@ -393,7 +397,7 @@ TEST(ViewerHighlight, MatchesWhatTheSceneBuildersDraw) {
     highlight(lit, l);
     const render::Scene r0 = render::buildRealScene(m, base), r1 = render::buildRealScene(m, lit);
     const render::Scene d0 = render::buildDualScene(m, base, dop), d1 = render::buildDualScene(m, lit, dop);
-    const HighlightScenes h = highlightScenes(m, base, {l}, dop);
+    const render::HighlightScenes h = highlightScenes(m, base, {l}, dop);
     EXPECT_TRUE(h.any);
     // Nothing highlight-coloured without the highlight, so the comparison below is the highlight.
     EXPECT_TRUE(highOf(r0.lines, lineKey).empty());
@@ -408,7 +412,7 @@ TEST(ViewerHighlight, MatchesWhatTheSceneBuildersDraw) {
     const std::vector<int> faces = highlightedFaces(base, {l});
     EXPECT_EQ(faces, l.face >= 0 ? std::vector<int>{l.face} : std::vector<int>{});
     const std::vector<FaceRun> runs = faceRuns(r0);
-    const render::Color fc = highlightFaceColor();
+    const render::Color fc = render::palette::kHighlightFace;
     size_t recoloured = 0;
     for (size_t i = 0; i < r1.opaque.size(); ++i)
       if (r1.opaque[i].color[0] == fc[0] && r1.opaque[i].color[1] == fc[1] && r1.opaque[i].color[2] == fc[2]) {
@@ -485,4 +489,4 @@ TEST(ViewerScript, ParsesAndRefusesBadLines) {
 }
 
 }  // namespace
-}  // namespace dg::app
+}  // namespace dg::viewer

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-namespace dg::app {
+namespace dg::viewer {
 
 struct ScriptCommand {
   int line = 0;             // 1-based line in the script
@@ -42,4 +42,4 @@ std::vector<ScriptCommand> readScript(const std::string& path);
 int scriptInt(const ScriptCommand& c, size_t arg);
 double scriptNumber(const ScriptCommand& c, size_t arg);
 
-}  // namespace dg::app
+}  // namespace dg::viewer

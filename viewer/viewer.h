@@ -5,22 +5,26 @@
 // dual point, each vertex to its dual face and each edge to its dual edge. Files are opened on
 // a background thread (ModelLoader); the previous model stays drawn until the new one is in.
 #include <array>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "app/viewer_loader.h"
-#include "app/viewer_planner.h"
-#include "app/viewer_script.h"
-#include "app/viewer_state.h"
+#include "viewer/loader.h"
+#include "viewer/planner_job.h"
+#include "viewer/script.h"
+#include "viewer/linking.h"
+#include "viewer/overlays.h"
+#include "viewer/settings.h"
+#include "viewer/stepping.h"
 #include "core/roll_intervals.h"
 #include "render/context.h"
 #include "render/renderer.h"
 
 struct GLFWwindow;
 
-namespace dg::app {
+namespace dg::viewer {
 
 struct ViewerOptions {
   std::string file;    // opened at start (optional)
@@ -30,6 +34,17 @@ struct ViewerOptions {
   // Settings file; empty: settingsPath(). `no_settings` neither reads nor writes it.
   std::string settings_file;
   bool no_settings = false;
+  // What the command-line layer (app/) supplies, so the viewer reads no JSON and knows no flag:
+  // the gripper for a choice (a preset name or a gripper file, in the mesh's `unit`; empty:
+  // defaultGripper(diagonal), with the line to show in `note`), throwing dg::Error for a name
+  // that is neither; and the lines that say why no pose is valid (the ones `plan` prints).
+  // Unset: the defaults scaled to the object, and no hints.
+  std::function<GripperParams(const std::string& gripper, const std::string& unit, double diagonal,
+                              std::string* note)>
+      resolve_gripper;
+  std::function<std::vector<std::string>(const DualModel& m, const GripperParams& g,
+                                         const std::string& unit, const PlanCounts& c)>
+      no_grasp_hints;
 };
 
 // Opens the window and runs until it is closed (or the script ends). Returns the exit status:
@@ -54,7 +69,7 @@ public:
   void onEvent() { ++events_; }  // any input or window event: draw the next frames
 
 private:
-  // ---- model, gripper, planner (viewer_app.cpp)
+  // ---- model, gripper, planner (viewer.cpp)
   // Starts loading `path` in the background (superseding a pending load); pollLoad swaps the
   // model in when it is done, or shows the error and keeps the previous model.
   void openFile(const std::string& path, int body = -1);
@@ -77,7 +92,7 @@ private:
   void setRotationMode(render::RotationMode mode);
   // A left drag of `view` from (x0, y0) to (x1, y1), window coordinates.
   void orbitDrag(int view, double x0, double y0, double x1, double y1);
-  // ---- input and frame (viewer_app.cpp)
+  // ---- input and frame (viewer.cpp)
   void layout(int win_w, int win_h);
   int viewAt(double x, double y) const;  // 0 real, 1 dual, -1 neither
   render::Viewport viewport(int view) const;  // framebuffer pixels, origin top left
@@ -89,7 +104,7 @@ private:
   void takeScreenshot(const std::string& path);
   void benchStep();
   void benchFinish();
-  // ---- panels (viewer_panels.cpp)
+  // ---- panels (panels.cpp)
   void drawUi();
   void drawMenu();
   void panelModel();
@@ -104,7 +119,7 @@ private:
   void drawRollDiagram();
   void drawHelp();
   void drawViewOverlays();
-  // ---- script (viewer_script_run.cpp)
+  // ---- script (script_run.cpp)
   void scriptStep();
   void runCommand(const ScriptCommand& c);
 
@@ -172,25 +187,32 @@ private:
   DisplayToggles prebuilt_toggles_;
   long long load_frames_at_start_ = 0;
 
-  // Cameras: one rotation, per-view zoom and pan (target).
-  render::Rotation rotation_;
-  std::array<double, 2> zoom_{1, 1};
-  std::array<Vec3, 2> target_{Vec3::Zero(), Vec3::Zero()};
+  // One view's own state (libigl's ViewerCore, apart from the model's data above): its camera
+  // (zoom and pan; the rotation is shared), where it sits in the window, and its scenes on the
+  // CPU and the GPU. A scene is built without the hover/selection highlight, which lives in
+  // lit_scene (a few features drawn on top) and in the real view's face colours, patched on the
+  // GPU in place. views_[0] is the real view, views_[1] the dual view.
+  struct View {
+    double zoom = 1;
+    Vec3 target = Vec3::Zero();       // what the camera turns about (pan)
+    std::array<float, 4> rect{};      // x, y, w, h, window coordinates
+    double radius = 1;                // camera radius, fixed per model and toggles
+    render::Scene scene;
+    std::unique_ptr<render::GpuScene> gpu;
+    render::Scene lit_scene;
+    std::unique_ptr<render::GpuScene> lit_gpu;
+    size_t legend_size = 0;           // scene.legend before the "highlighted" entry
+  };
+  std::array<View, 2> views_;
+  render::Rotation rotation_;  // shared by both views
   int drag_view_ = -1, drag_button_ = -1;
   bool dragging_split_ = false;
   double last_x_ = 0, last_y_ = 0, press_x_ = 0, press_y_ = 0;
 
-  // Scenes: built without the hover/selection highlight, which lives in lit_* (a few features
-  // drawn on top) and in the real view's face colours, patched on the GPU in place.
-  render::Scene scene_[2];
-  std::unique_ptr<render::GpuScene> gpu_[2];
-  render::Overlay base_overlay_;          // what scene_ was built with
-  std::vector<FaceRun> face_runs_;        // scene_[0]'s face triangles
+  render::Overlay base_overlay_;          // what the views' scenes were built with
+  std::vector<FaceRun> face_runs_;        // views_[0].scene's face triangles
   std::vector<Link> lit_links_;           // the highlight drawn now
-  std::vector<int> lit_faces_;            // faces recoloured in gpu_[0]
-  render::Scene lit_scene_[2];
-  std::unique_ptr<render::GpuScene> lit_gpu_[2];
-  size_t legend_size_[2] = {0, 0};        // scene_[v].legend before the "highlighted" entry
+  std::vector<int> lit_faces_;            // faces recoloured in views_[0].gpu
   bool scenes_dirty_ = true;
   // Redraw only on change: the views are rendered again only when their key (camera, layout,
   // samples) or their content changed; otherwise the last frame is presented with new panels.
@@ -215,8 +237,7 @@ private:
   static constexpr double kPickRest = 0.08;     // s the cursor rests before a slow pick
   static constexpr double kSlowRenderMs = 60;   // renders slower than this defer picking
   double pick_ms_ = 0;           // total time in pickId's one-pixel renders
-  std::array<double, 2> radius_{1, 1};  // camera radius per view, fixed per model and toggles
-  bool radius_valid_ = false;
+  bool radius_valid_ = false;  // views_[v].radius is set for the model and toggles
   bool focus_open_ = false;
   std::string script_failure_;  // a failure found after its command ran (screenshot write)
   int planner_line_ = -1;       // script command waiting on the planner
@@ -226,7 +247,6 @@ private:
   // Layout, window coordinates; framebuffer pixels = window × fb_scale_.
   float menu_h_ = 0;
   float panel_w_ = 400;
-  std::array<std::array<float, 4>, 2> view_rect_{};  // x, y, w, h
   float split_x_ = 0;
   double fb_scale_ = 1;
   int fb_w_ = 0, fb_h_ = 0;
@@ -275,4 +295,4 @@ private:
   bool quit_ = false;
 };
 
-}  // namespace dg::app
+}  // namespace dg::viewer

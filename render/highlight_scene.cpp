@@ -1,0 +1,76 @@
+#include "render/highlight_scene.h"
+
+#include <algorithm>
+#include <cstdint>
+
+#include "render/ids.h"
+#include "render/palette.h"
+
+namespace dg::render {
+namespace {
+bool has(const std::vector<int>& v, int x) { return std::find(v.begin(), v.end(), x) != v.end(); }
+}  // namespace
+
+float dualPointRadius(int nf) { return nf > 2000 ? 2.0f : nf > 300 ? 3.0f : 4.6f; }
+
+void addHighlightEdge(Scene& real, const DualModel& m, int e) {
+  const Edge& edge = m.edges[size_t(e)];
+  addLine(real.lines, m.vertices.at(size_t(edge.vertices[0])).position, m.vertices.at(size_t(edge.vertices[1])).position,
+          palette::kHighlight, 4.0f, makeId(IdKind::Edge, std::uint32_t(e)));
+}
+
+void addHighlightVertex(Scene& real, const DualModel& m, int v) {
+  addPoint(real.points, m.vertices[size_t(v)].position, palette::kHighlight, 5.5f, makeId(IdKind::Vertex, std::uint32_t(v)));
+}
+
+void addHighlightDualPoint(Scene& dual, const Vec3& shown, float radius, int f) {
+  addPoint(dual.points, shown, palette::kHighlight, radius + 3.0f, makeId(IdKind::DualPoint, std::uint32_t(f)));
+}
+
+void addHighlightDualEdge(Scene& dual, const Vec3& a, const Vec3& b, int e) {
+  addLine(dual.lines, a, b, palette::kHighlight, 3.5f, makeId(IdKind::DualEdge, std::uint32_t(e)));
+}
+
+void addHighlightDualFace(Scene& dual, const std::vector<Vec3>& poly, int v) {
+  const std::uint32_t id = makeId(IdKind::DualFace, std::uint32_t(v));
+  Color fill = palette::kHighlight;
+  fill[3] = 0.30f;
+  addPolygonFan(dual.translucent, poly, fill, id);
+  for (size_t i = 0; i < poly.size(); ++i)
+    addLine(dual.lines, poly[i], poly[(i + 1) % poly.size()], palette::kHighlight, 3.0f, id);
+}
+
+HighlightScenes buildHighlightScenes(const DualModel& m, const Overlay& base, const std::vector<int>& faces,
+                                     const std::vector<int>& vertices, const std::vector<int>& edges,
+                                     const DualSceneOptions& o) {
+  HighlightScenes h;
+  const double r0 = dualCompressRadius(m, o);
+  auto show = [&](const Vec3& p) { return compressDual(p, r0); };
+  const int nf = int(m.faces.size());
+  const float pr = dualPointRadius(nf);
+  for (int f : faces) {
+    if (f < 0 || f >= nf) continue;
+    h.any = true;
+    addHighlightDualPoint(h.dual, show(m.faces[size_t(f)].dual), pr + (has(base.fail_faces, f) ? 2.5f : 0.0f), f);
+  }
+  for (int e : edges) {
+    if (e < 0 || e >= int(m.edges.size())) continue;
+    h.any = true;
+    if (has(base.fail_edges, e)) continue;  // drawn as a failure, which wins
+    addHighlightEdge(h.real, m, e);
+    const Edge& edge = m.edges[size_t(e)];
+    if (o.dual_edges)
+      addHighlightDualEdge(h.dual, show(m.faces.at(size_t(edge.faces[0])).dual), show(m.faces.at(size_t(edge.faces[1])).dual), e);
+  }
+  for (int v : vertices) {
+    if (v < 0 || v >= int(m.vertices.size())) continue;
+    h.any = true;
+    addHighlightVertex(h.real, m, v);
+    std::vector<Vec3> poly;
+    for (int f : m.vertices[size_t(v)].faces) poly.push_back(show(m.faces.at(size_t(f)).dual));
+    addHighlightDualFace(h.dual, poly, v);
+  }
+  return h;
+}
+
+}  // namespace dg::render

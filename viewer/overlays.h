@@ -1,0 +1,33 @@
+#pragma once
+// What the viewer draws of the plan: the planner Overlay for the current pose, and the counts of
+// the suitable pairs by set for the live origin panel.
+#include <vector>
+
+#include "core/dual_model.h"
+#include "core/gripper.h"
+#include "core/planner.h"
+#include "render/model_scene.h"
+#include "viewer/linking.h"
+#include "viewer/stepping.h"
+
+namespace dg::viewer {
+
+// The gripper's boxes at a pose for the renderer: G_o, G_i (§4.1), then pad i, pad j.
+std::vector<render::GripperBox> gripperBoxes(const GripperParams& g, const GraspPose& pose);
+
+// The planner overlay for the current step (pair, overlap polygon on both faces, grasp points,
+// axis, gripper when show_gripper) with the offending features of each failed criterion drawn
+// as failures; a caption with the verdict.
+render::Overlay poseOverlay(const DualModel& m, const PlanResult& result,
+                            const GripperParams& gripper, const StepState& step,
+                            const PoseReport& report, bool show_gripper);
+
+// Counts of the suitable pairs by set (FPO_ch, FPO_d − FPO_ch, FPO_s) without running the rest of
+// the planner, for the live origin panel; pairs_checked stops early past `max_faces` faces.
+struct PairSetCounts {
+  long long ch = 0, d = 0, s = 0;
+  bool skipped = false;  // the model had more than max_faces faces
+};
+PairSetCounts countPairSets(const DualModel& m, const GripperParams& g, int max_faces = 400);
+
+}  // namespace dg::viewer

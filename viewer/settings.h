@@ -1,0 +1,67 @@
+#pragma once
+// The viewer's settings: the display toggles (the `toggle NAME` names), what persists between
+// runs (a key=value file), and the multisampling chosen for the GL renderer.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "render/camera.h"
+#include "render/model_scene.h"
+
+namespace dg::viewer {
+
+// Everything the renderer can draw that the user can switch (the `toggle NAME` names).
+struct DisplayToggles {
+  bool hull = false, polar = true, dual_faces = true, dual_edges = true, labels = true;
+  bool gripper = true, legend = true, compress = true, table = true, axes = true;
+  bool face_colors = false;
+  bool operator==(const DisplayToggles&) const = default;
+};
+// The toggle called `name` (see toggleNames), nullptr when there is none.
+bool* findToggle(DisplayToggles& t, const std::string& name);
+const std::vector<std::string>& toggleNames();
+// The renderer's scene options for the toggles.
+render::RealSceneOptions realSceneOptions(const DisplayToggles& t);
+render::DualSceneOptions dualSceneOptions(const DisplayToggles& t);
+
+// What persists between runs (a key=value file, see settingsPath).
+struct ViewerSettings {
+  int width = 1600, height = 940;  // window size, screen coordinates
+  float split = 0.5f;              // fraction of the view area given to the real view
+  float panel_width = 400;         // sidebar width at scale 1
+  DisplayToggles display;
+  std::vector<std::string> recent;  // most recent first, at most kMaxRecent
+  std::string gripper;              // preset name or file; empty: defaults scaled to the object
+  std::string unit = "mm";
+  int rolls = 36, points_per_pair = 16;
+  double pad_fraction = 0.1;
+  // Multisampling of the views: 0 picks it from the GL renderer (msaaFor), else 1, 2, 4 or 8.
+  int msaa = 0;
+  // How a left drag turns the views: turntable (world up stays up) or arcball (free, with roll).
+  render::RotationMode rotation_mode = render::RotationMode::turntable;
+  static constexpr int kMaxRecent = 10;
+};
+
+// The settings file: $DUALGRASP_CONFIG_DIR/settings.ini when that is set (tests redirect it),
+// else $XDG_CONFIG_HOME/dualgrasp/settings.ini, else ~/.config/dualgrasp/settings.ini; empty
+// when none of those variables is set.
+std::string settingsPath();
+// Reads settings; a missing file gives the defaults, unknown keys and bad values are skipped.
+ViewerSettings loadSettings(const std::string& path);
+std::string formatSettings(const ViewerSettings& s);
+ViewerSettings parseSettings(const std::string& text);
+// Writes the file (creating its directory); throws dg::Error naming the path on failure.
+void saveSettings(const std::string& path, const ViewerSettings& s);
+// Moves `path` to the front of the recent list (absolute path, no duplicates, capped).
+void addRecent(ViewerSettings& s, const std::string& path);
+// "turntable" / "arcball"; parseRotationMode gives nullopt for any other text.
+const char* rotationModeName(render::RotationMode m);
+std::optional<render::RotationMode> parseRotationMode(const std::string& text);
+
+// The multisample count for the views: `setting` when non-zero, else 1 on a software
+// rasterizer (the GL_RENDERER string names llvmpipe, softpipe or a software renderer: there 4×
+// MSAA multiplies the fill cost), 4 elsewhere.
+int msaaFor(int setting, const std::string& gl_renderer);
+bool softwareRenderer(const std::string& gl_renderer);
+
+}  // namespace dg::viewer
