@@ -271,7 +271,14 @@ void addSnapshotCommand(CLI::App& root) {
           const Field f = problem->field;
           throw Error(f == Field::pair ? "--pair" : f == Field::point ? "--point" : "--roll", problem->text);
         }
-        l.overlay = render::planOverlay(l.model, plan, checker, choice).overlay;
+        // The verdict is core's; the overlay draws it.
+        const std::optional<GraspPose> pose = render::choicePose(l.model, plan, choice);
+        std::optional<PoseVerdict> verdict;
+        if (pose) {
+          const PairResult& pr = plan.pairs[size_t(choice.pair)];
+          verdict = checker.checkPose(*pose, pr.fi, pr.fj);
+        }
+        l.overlay = render::planOverlay(l.model, plan, gripper, choice, verdict).overlay;
       }
       // Highlights first: they are part of the scenes.
       parseHighlights(a->highlight, l.model, l.overlay);

@@ -28,7 +28,7 @@ PlanOverlay overlayFor(const Loaded& l, const PlanResult& p, const PoseChecker& 
   ch.pair = r.pair;
   ch.point = r.point;
   ch.roll_deg = r.roll_deg;
-  return planOverlay(l.model, p, checker, ch);
+  return checkedPlanOverlay(l.model, p, checker, ch);
 }
 
 // A translucent square of half-size `half` in the plane through c with normal n.
@@ -241,7 +241,7 @@ Image figRollSweep(Inputs& in) {
       {"fig1-offcentre-notch.obj, pair " + std::to_string(best_pair) + " (" + m.faces[size_t(pr.fi)].name + ", " +
            m.faces[size_t(pr.fj)].name + "), grasp point " + std::to_string(best_point) +
            ": the planner tries roll angles over 360 deg and checks each pose with criteria 3 and 4.",
-       "Grey: G_o, yellow: the slot G_i, dark red: pads, red: the failing part and the object feature it meets, green: overlap."});
+       "Grey: the palm and the two fingers, dark: pads, red: the failing part and the object feature it meets, green: overlap."});
   std::vector<FigurePanel> panels{cap};
   const int top = cap.rect.height, tw = kWidth / 3, th = (kHeight - top) / 2;
   double radius = 0;  // one camera for all six tiles: the largest scene's
@@ -250,7 +250,7 @@ Image figRollSweep(Inputs& in) {
     ch.pair = best_pair;
     ch.point = best_point;
     ch.roll_deg = rollDegrees(r, kRolls);
-    const PlanOverlay po = planOverlay(m, p, checker, ch);
+    const PlanOverlay po = checkedPlanOverlay(m, p, checker, ch);
     Overlay ov = po.overlay;
     ov.caption.clear();
     RealSceneOptions ro;

@@ -155,7 +155,7 @@ Image figOverlap(Inputs& in) {
   const PoseChecker checker(m, l.gripper);
   PlanOverlayChoice ch;
   ch.pair = best;
-  PlanOverlay po = planOverlay(m, p, checker, ch);
+  PlanOverlay po = checkedPlanOverlay(m, p, checker, ch);
   Overlay ov = po.overlay;
   ov.gripper.clear();
   ov.fail_gripper.clear();

@@ -129,6 +129,17 @@ std::vector<std::string> shortVerdict(const DualModel& m, const PoseVerdict& v) 
   return out;
 }
 
+PlanOverlay checkedPlanOverlay(const DualModel& m, const PlanResult& p, const PoseChecker& checker,
+                               const PlanOverlayChoice& choice) {
+  const std::optional<GraspPose> pose = choicePose(m, p, choice);
+  std::optional<PoseVerdict> verdict;
+  if (pose) {
+    const PairResult& pr = p.pairs[size_t(choice.pair)];
+    verdict = checker.checkPose(*pose, pr.fi, pr.fj);
+  }
+  return planOverlay(m, p, checker.gripper(), choice, verdict);
+}
+
 // Outline of face f as x-ray lines (seen through the object).
 void outlineFace(Scene& s, const DualModel& m, int f, const Color& c, float width) {
   for (const auto& loop : m.faces.at(size_t(f)).loops)

@@ -13,6 +13,7 @@
 #include "render/figures.h"
 #include "render/model_scene.h"
 #include "render/palette.h"
+#include "render/plan_overlay.h"
 
 namespace dg::render::figures {
 
@@ -49,6 +50,9 @@ std::string fmt(const char* f, double a);
 std::string words(const char* id);
 // The verdict in at most two short lines (tile captions).
 std::vector<std::string> shortVerdict(const DualModel& m, const PoseVerdict& v);
+// planOverlay at `choice` with the verdict core's `checker` gives at its pose.
+PlanOverlay checkedPlanOverlay(const DualModel& m, const PlanResult& p, const PoseChecker& checker,
+                               const PlanOverlayChoice& choice);
 // Outline of face f as x-ray lines (seen through the object).
 void outlineFace(Scene& s, const DualModel& m, int f, const Color& c, float width);
 // Dual points can nearly coincide (H' and E' of Fig. 1): a label to the right of a point that

@@ -325,14 +325,16 @@ Scene buildRealScene(const DualModel& m, const Overlay& ov, const RealSceneOptio
     addPoint(s.xray_points, ov.grasp_points[size_t(i)], cur ? kGrasp : withAlpha(kGrasp, 1),
              cur ? 6.5f : 4.0f, makeId(IdKind::GraspPoint, uint32_t(i)));
   }
-  bool has_go = false, has_gi = false, has_pad = false;
+  bool has_go = false, has_gi = false, has_pad = false, has_body = false;
   for (int g = 0; g < int(ov.gripper.size()); ++g) {
     const GripperBox& b = ov.gripper[size_t(g)];
     const bool fail = contains(ov.fail_gripper, g);
     const uint32_t id = makeId(IdKind::Gripper, uint32_t(g));
-    Color fill = b.part == GripperBox::Part::Outside ? kGo : b.part == GripperBox::Part::Inside ? kGi : kPad;
-    Color edge = b.part == GripperBox::Part::Outside ? kGoEdge : b.part == GripperBox::Part::Inside ? kGiEdge : Color{0.5f, 0.05f, 0.05f, 1};
-    if (fail) fill = withAlpha(kFail, b.part == GripperBox::Part::Pad ? 1.0f : 0.25f), edge = kFail;
+    const bool body = b.part == GripperBox::Part::Palm || b.part == GripperBox::Part::Finger;
+    Color fill = b.part == GripperBox::Part::Outside ? kGo : b.part == GripperBox::Part::Inside ? kGi : body ? kBody : kPad;
+    Color edge = b.part == GripperBox::Part::Outside ? kGoEdge : b.part == GripperBox::Part::Inside ? kGiEdge : body ? kBodyEdge : kPadEdge;
+    if (fail) fill = withAlpha(kFail, b.part == GripperBox::Part::Pad ? 1.0f : 0.45f), edge = kFail;
+    has_body |= body;
     has_go |= b.part == GripperBox::Part::Outside;
     has_gi |= b.part == GripperBox::Part::Inside;
     has_pad |= b.part == GripperBox::Part::Pad;
@@ -373,6 +375,7 @@ Scene buildRealScene(const DualModel& m, const Overlay& ov, const RealSceneOptio
   if (!ov.overlap.empty()) s.legend.push_back({kOverlap, "overlap polygon"});
   if (!ov.grasp_points.empty()) s.legend.push_back({kGrasp, "grasp points", LegendEntry::Shape::Dot});
   if (ov.grasp_axis) s.legend.push_back({kGrasp, "grasp axis", LegendEntry::Shape::Line});
+  if (has_body) s.legend.push_back({withAlpha(kBody, 0.8f), "gripper: palm, fingers"});
   if (has_go) s.legend.push_back({withAlpha(kGo, 0.6f), "G_o (outside model)"});
   if (has_gi) s.legend.push_back({withAlpha(kGi, 0.7f), "G_i (inside model)"});
   if (has_pad) s.legend.push_back({kPad, "pads"});
@@ -495,7 +498,9 @@ Scene buildDualScene(const DualModel& m, const Overlay& ov, const DualSceneOptio
   bool has_gripper_dual = false;
   for (int g = 0; g < int(ov.gripper.size()); ++g) {
     const GripperBox& b = ov.gripper[size_t(g)];
+    // The dual model is G_o's and G_i's (§6.9); of the body only a failing part is shown.
     if (b.part == GripperBox::Part::Pad) continue;
+    if ((b.part == GripperBox::Part::Palm || b.part == GripperBox::Part::Finger) && !contains(ov.fail_gripper, g)) continue;
     const auto planes = boxPlanes(b);
     std::array<std::optional<Vec3>, 6> dual;
     const double clear = 1e-9 * std::max(m.diagonal, 1e-12);

@@ -16,7 +16,8 @@ namespace dg::render {
 // A gripper part as a box given by its 8 corners (model frame). Corner i sits on the +x side
 // when i&1, +y when i&2, +z when i&4 of the box's own axes (the gripper frame of §4.1).
 struct GripperBox {
-  enum class Part { Outside, Inside, Pad };  // G_o, G_i (§4.1), a finger pad
+  // The gripper's palm, a finger, a finger pad (what it is), and its two models G_o, G_i (§4.1).
+  enum class Part { Outside, Inside, Pad, Palm, Finger };
   Part part = Part::Outside;
   std::array<Vec3, 8> corners{};
 };

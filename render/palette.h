@@ -22,7 +22,11 @@ inline constexpr Color kGrasp{0.85f, 0.08f, 0.60f, 1};
 // The gripper (§4.1): the outside model G_o, the inside model G_i, the pads, the palm.
 inline constexpr Color kGo{0.45f, 0.47f, 0.55f, 0.17f};
 inline constexpr Color kGi{1.00f, 0.82f, 0.15f, 0.22f};
-inline constexpr Color kPad{0.82f, 0.18f, 0.18f, 1};
+// Pads dark, so that red on the gripper only ever means a failing part.
+inline constexpr Color kPad{0.16f, 0.17f, 0.21f, 1};
+inline constexpr Color kPadEdge{0.05f, 0.05f, 0.08f, 1};
+inline constexpr Color kBody{0.42f, 0.45f, 0.53f, 0.30f};
+inline constexpr Color kBodyEdge{0.24f, 0.26f, 0.32f, 1};
 inline constexpr Color kGoEdge{0.35f, 0.37f, 0.45f, 1};
 inline constexpr Color kGiEdge{0.75f, 0.58f, 0.05f, 1};
 inline constexpr Color kPalm{0.55f, 0.20f, 0.75f, 1};

@@ -24,19 +24,14 @@ GripperBox placeBox(const dg::GripperBox& b, const Mat3& R, const Vec3& c, Gripp
 
 }  // namespace
 
-std::vector<GripperBox> gripperBoxes(const GripperParams& g, const GraspPose& pose) {
+std::vector<GripperBox> gripperBoxes(const GripperParams& g, const GraspPose& pose, bool models) {
   const GripperGeometry geo = gripperGeometry(g, pose.width);
   const Mat3 R = gripperRotation(pose);
   std::vector<GripperBox> out;
-  out.push_back(placeBox(geo.outside, R, pose.center, GripperBox::Part::Outside));
-  // G_i is open past G_o at the tip and the sides (§4.1); drawn, it is cut to G_o's y and z
-  // extent so it reads as the slot between the fingers rather than an endless slab.
-  dg::GripperBox slot = geo.inside;
-  for (int k = 1; k < 3; ++k) {
-    slot.lo[k] = std::max(slot.lo[k], geo.outside.lo[k]);
-    slot.hi[k] = std::min(slot.hi[k], geo.outside.hi[k]);
-  }
-  out.push_back(placeBox(slot, R, pose.center, GripperBox::Part::Inside));
+  // The body: the palm and the two fingers (GripperGeometry::parts, indexed by GripperPart).
+  out.push_back(placeBox(geo.parts[size_t(GripperPart::palm)], R, pose.center, GripperBox::Part::Palm));
+  out.push_back(placeBox(geo.parts[size_t(GripperPart::finger_i)], R, pose.center, GripperBox::Part::Finger));
+  out.push_back(placeBox(geo.parts[size_t(GripperPart::finger_j)], R, pose.center, GripperBox::Part::Finger));
   // The pads are zero-thickness rectangles on the face planes; drawn as thin plates inside
   // their fingers (away from the slot) so they show without covering the faces.
   const double t = std::max(0.08 * g.finger_thickness, 1e-6 * std::max(g.max_opening, 1e-9));
@@ -45,7 +40,56 @@ std::vector<GripperBox> gripperBoxes(const GripperParams& g, const GraspPose& po
     if (k == 0) pad.lo.x() -= t; else pad.hi.x() += t;
     out.push_back(placeBox(pad, R, pose.center, GripperBox::Part::Pad));
   }
+  if (models) {
+    out.push_back(placeBox(geo.outside, R, pose.center, GripperBox::Part::Outside));
+    // G_i is open past G_o at the tip and the sides (§4.1); drawn, it is cut to G_o's y and z
+    // extent so it reads as the slot between the fingers rather than an endless slab.
+    dg::GripperBox slot = geo.inside;
+    for (int k = 1; k < 3; ++k) {
+      slot.lo[k] = std::max(slot.lo[k], geo.outside.lo[k]);
+      slot.hi[k] = std::min(slot.hi[k], geo.outside.hi[k]);
+    }
+    out.push_back(placeBox(slot, R, pose.center, GripperBox::Part::Inside));
+  }
   return out;
+}
+
+Overlay poseOverlay(const PairResult& pr, int point, const std::optional<GraspPose>& pose, const GripperParams& g,
+                    const std::vector<Offense>& offenses, const PoseOverlayOptions& o) {
+  Overlay ov;
+  ov.pair = std::array<int, 2>{pr.fi, pr.fj};
+  // The overlap polygon lies in face i's plane; its projection onto face j is the same region
+  // seen from the other pad (the projection is perpendicular, §5.3).
+  const auto loops = pr.overlap.loops3d();
+  if (!loops.empty()) {
+    ov.overlap.push_back({pr.fi, loops});
+    ov.overlap.push_back({pr.fj, loops});
+  }
+  ov.grasp_points = pr.points;
+  if (!pose) return ov;
+  ov.current_point = point;
+  ov.grasp_axis = std::array<Vec3, 2>{pose->center - 0.5 * pose->width * pose->axis,
+                                      pose->center + 0.5 * pose->width * pose->axis};
+  if (o.gripper) ov.gripper = gripperBoxes(g, *pose, o.models);
+  auto add = [](std::vector<int>& v, int x) {
+    if (x >= 0 && std::find(v.begin(), v.end(), x) == v.end()) v.push_back(x);
+  };
+  for (const Offense& off : offenses) {
+    add(ov.fail_vertices, off.vertex);
+    add(ov.fail_edges, off.edge);
+    add(ov.fail_faces, off.face);
+    if (!o.gripper) continue;
+    if (off.feature == Feature::pad_area) {
+      // The pad that lies off its face (core names its finger and face).
+      const int k = off.part == GripperPart::finger_j || (off.part == GripperPart::none && off.face == pr.fj) ? 1 : 0;
+      add(ov.fail_gripper, kPadBox[k]);
+    } else if (off.part == GripperPart::palm) {
+      add(ov.fail_gripper, kPalmBox);
+    } else if (off.part == GripperPart::finger_i || off.part == GripperPart::finger_j) {
+      add(ov.fail_gripper, kFingerBox[off.part == GripperPart::finger_i ? 0 : 1]);
+    }
+  }
+  return ov;
 }
 
 std::string describeVerdict(const DualModel& m, const PoseVerdict& v) {
@@ -89,22 +133,24 @@ std::optional<PlanChoiceProblem> checkPlanChoice(const PlanResult& plan, const P
   return std::nullopt;
 }
 
-PlanOverlay planOverlay(const DualModel& m, const PlanResult& plan, const PoseChecker& checker,
-                        const PlanOverlayChoice& c) {
+std::optional<GraspPose> choicePose(const DualModel& m, const PlanResult& plan, const PlanOverlayChoice& c) {
   if (const auto problem = checkPlanChoice(plan, c)) throw Error("pose", problem->text);
   const PairResult& pr = plan.pairs[size_t(c.pair)];
-  const int npt = int(pr.points.size());
+  if (pr.points.empty()) return std::nullopt;
+  return graspPoseFor(m, pr.fi, pr.fj, pr.points[size_t(c.point)], c.roll_deg * M_PI / 180.0);
+}
+
+PlanOverlay planOverlay(const DualModel& m, const PlanResult& plan, const GripperParams& g, const PlanOverlayChoice& c,
+                        const std::optional<PoseVerdict>& verdict, const PoseOverlayOptions& options) {
   PlanOverlay out;
+  out.pose = choicePose(m, plan, c);
+  out.verdict = verdict;
+  const PairResult& pr = plan.pairs[size_t(c.pair)];
+  const int npt = int(pr.points.size());
+  std::vector<Offense> offenses;
+  if (verdict && !verdict->valid) offenses.push_back(verdict->offense);
+  out.overlay = poseOverlay(pr, c.point, out.pose, g, offenses, options);
   Overlay& ov = out.overlay;
-  ov.pair = std::array<int, 2>{pr.fi, pr.fj};
-  // The overlap polygon lies in face i's plane; its projection onto face j is the same region
-  // seen from the other pad (the projection is perpendicular, §5.3).
-  const auto loops = pr.overlap.loops3d();
-  if (!loops.empty()) {
-    ov.overlap.push_back({pr.fi, loops});
-    ov.overlap.push_back({pr.fj, loops});
-  }
-  ov.grasp_points = pr.points;
   char head[160];
   std::snprintf(head, sizeof head, "pair %d (%s, %s; %s)", c.pair, m.faces.at(size_t(pr.fi)).name.c_str(),
                 m.faces.at(size_t(pr.fj)).name.c_str(), pairSetName(pr.set));
@@ -112,34 +158,9 @@ PlanOverlay planOverlay(const DualModel& m, const PlanResult& plan, const PoseCh
     ov.caption = std::string(head) + ": no grasp point (" + reasonName(Reason::no_overlap) + ")";
     return out;
   }
-  ov.current_point = c.point;
-  const GraspPose pose = graspPoseFor(m, pr.fi, pr.fj, pr.points[size_t(c.point)], c.roll_deg * M_PI / 180.0);
-  out.pose = pose;
-  ov.grasp_axis = std::array<Vec3, 2>{pose.center - 0.5 * pose.width * pose.axis,
-                                      pose.center + 0.5 * pose.width * pose.axis};
-  ov.gripper = gripperBoxes(checker.gripper(), pose);
-  const PoseVerdict v = checker.checkPose(pose, pr.fi, pr.fj);
-  out.verdict = v;
-  const Offense& o = v.offense;
-  if (!v.valid) {
-    if (o.vertex >= 0) ov.fail_vertices.push_back(o.vertex);
-    if (o.edge >= 0) ov.fail_edges.push_back(o.edge);
-    if (o.face >= 0) ov.fail_faces.push_back(o.face);
-    if (o.part != GripperPart::none) {
-      // The part that meets the object (or the table), as its own red box.
-      const auto parts = gripperGeometry(checker.gripper(), pose.width).parts;
-      const Mat3 R = gripperRotation(pose);
-      ov.fail_gripper.push_back(int(ov.gripper.size()));
-      ov.gripper.push_back(placeBox(parts[size_t(int(o.part))], R, pose.center, GripperBox::Part::Outside));
-    }
-    if (o.feature == Feature::pad_area) {
-      ov.fail_gripper.push_back(2);
-      ov.fail_gripper.push_back(3);
-    }
-  }
   char tail[96];
   std::snprintf(tail, sizeof tail, ", point %d of %d, roll %.0f deg: ", c.point, npt, c.roll_deg);
-  ov.caption = std::string(head) + tail + describeVerdict(m, v);
+  ov.caption = std::string(head) + tail + (verdict ? describeVerdict(m, *verdict) : std::string("not checked"));
   return out;
 }
 

@@ -7,20 +7,17 @@
 #include "core/gripper.h"
 #include "core/planner.h"
 #include "render/model_scene.h"
+#include "render/plan_overlay.h"
 #include "viewer/linking.h"
 #include "viewer/stepping.h"
 
 namespace dg::viewer {
 
-// The gripper's boxes at a pose for the renderer: G_o, G_i (§4.1), then pad i, pad j.
-std::vector<render::GripperBox> gripperBoxes(const GripperParams& g, const GraspPose& pose);
-
-// The planner overlay for the current step (pair, overlap polygon on both faces, grasp points,
-// axis, gripper when show_gripper) with the offending features of each failed criterion drawn
-// as failures; a caption with the verdict.
-render::Overlay poseOverlay(const DualModel& m, const PlanResult& result,
-                            const GripperParams& gripper, const StepState& step,
-                            const PoseReport& report, bool show_gripper);
+// The planner overlay for the current step (render::poseOverlay: pair, overlap polygon on both
+// faces, grasp points, axis, the gripper as `draw` says) with the offense of each failed
+// criterion drawn as a failure; a caption with the verdict.
+render::Overlay poseOverlay(const DualModel& m, const PlanResult& result, const GripperParams& gripper,
+                            const StepState& step, const PoseReport& report, const render::PoseOverlayOptions& draw);
 
 // Counts of the suitable pairs by set (FPO_ch, FPO_d − FPO_ch, FPO_s) without running the rest of
 // the planner, for the live origin panel; pairs_checked stops early past `max_faces` faces.

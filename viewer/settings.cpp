@@ -24,7 +24,7 @@ const ToggleEntry kToggles[] = {
     {"labels", &DisplayToggles::labels},       {"gripper", &DisplayToggles::gripper},
     {"legend", &DisplayToggles::legend},       {"compress", &DisplayToggles::compress},
     {"table", &DisplayToggles::table},         {"axes", &DisplayToggles::axes},
-    {"face-colors", &DisplayToggles::face_colors},
+    {"face-colors", &DisplayToggles::face_colors}, {"gripper-models", &DisplayToggles::gripper_models},
 };
 
 

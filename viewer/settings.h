@@ -15,6 +15,7 @@ struct DisplayToggles {
   bool hull = false, polar = true, dual_faces = true, dual_edges = true, labels = true;
   bool gripper = true, legend = true, compress = true, table = true, axes = true;
   bool face_colors = false;
+  bool gripper_models = false;  // G_o and G_i over the gripper (the dual-model lesson, §4.1)
   bool operator==(const DisplayToggles&) const = default;
 };
 // The toggle called `name` (see toggleNames), nullptr when there is none.

@@ -341,7 +341,8 @@ void Viewer::rebuildScenes() {
   } else {
     // The highlight is left out: applyHighlight draws it on top, so a hover never rebuilds this.
     render::Overlay ov;
-    if (planMatchesModel()) ov = poseOverlay(*model_, *plan_, plan_gripper_, step_, report_, settings_.display.gripper);
+    if (planMatchesModel()) ov = poseOverlay(*model_, *plan_, plan_gripper_, step_, report_,
+                                             {settings_.display.gripper, settings_.display.gripper_models});
     base_overlay_ = ov;
     const DisplayToggles& t = settings_.display;
     const render::DualSceneOptions dop = dualSceneOptions(t);

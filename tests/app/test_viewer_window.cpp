@@ -115,6 +115,24 @@ TEST_F(ViewerWindow, PlannerStepsHoverAndRollInTheWindow) {
 }
 
 // bench-frames reports frame times; the views are rendered again only when they change.
+// The viewer draws the gripper as its body (palm, fingers, pads: boxes 0-4 of
+// render::gripperBoxes) by default; the toggle gripper-models adds G_o and G_i (boxes 5, 6).
+TEST_F(ViewerWindow, GripperModelsAreAnOptionalLayer) {
+  const RunResult r = view("open " + kModel + "\nrun-planner\npair 1\npoint 0\nroll 90\nscreenshot-ids " + p("body") +
+                           "\ntoggle gripper-models on\nscreenshot-ids " + p("models") + "\nquit\n");
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto boxes = [](const Ids& ids) {
+    std::map<std::uint32_t, long> n;
+    for (std::uint32_t id : ids.ids)
+      if (render::idKind(id) == IdKind::Gripper) ++n[render::idIndex(id)];
+    return n;
+  };
+  const auto body = boxes(readIds(p("body"))), models = boxes(readIds(p("models")));
+  ASSERT_FALSE(body.empty());
+  EXPECT_LT(body.rbegin()->first, 5u) << "G_o or G_i drawn with the toggle off";
+  EXPECT_GT(models.count(5) + models.count(6), 0u) << "G_o and G_i not drawn with the toggle on";
+}
+
 TEST_F(ViewerWindow, RedrawsOnlyWhatChanged) {
   const RunResult r = view("open " + kModel + "\nwait-frames 3\nbench-frames 6 ui\nbench-frames 6 orbit\nbench-frames 6 hover\n"
                            "msaa 4\nbench-frames 4 orbit\nquit\n");

@@ -227,10 +227,10 @@ TEST_F(ViewerPlan, OverlayShowsThePoseAndItsFailures) {
       const StepState st{p, 0, k};
       const PoseReport rep = evaluatePose(*model_, r, *checker_, options_, st);
       if (!rep.have) break;
-      const render::Overlay ov = poseOverlay(*model_, r, gripper_, st, rep, true);
+      const render::Overlay ov = poseOverlay(*model_, r, gripper_, st, rep, {true, false});
       ASSERT_TRUE(ov.pair);
       EXPECT_EQ((*ov.pair)[0], r.pairs[size_t(p)].fi);
-      ASSERT_EQ(ov.gripper.size(), 4u);
+      ASSERT_EQ(ov.gripper.size(), 5u);  // palm, fingers, pads (G_o and G_i off)
       ASSERT_TRUE(ov.grasp_axis);
       // The pads' contact points are one width apart along the axis.
       EXPECT_NEAR(((*ov.grasp_axis)[1] - (*ov.grasp_axis)[0]).norm(), rep.pose.width, 1e-9);
@@ -242,19 +242,6 @@ TEST_F(ViewerPlan, OverlayShowsThePoseAndItsFailures) {
       }
     }
   EXPECT_TRUE(saw_fail) << "no pose of the Fig. 1 object failed criterion 3 with an offense";
-}
-
-TEST_F(ViewerPlan, GripperBoxesMatchTheGeometry) {
-  GraspPose pose;
-  pose.center = Vec3(1, 2, 3);
-  pose.axis = Vec3::UnitX();
-  pose.width = 10;
-  const auto boxes = gripperBoxes(gripper_, pose);
-  const GripperGeometry geo = gripperGeometry(gripper_, 10);
-  // Corner 7 is (hi.x, hi.y, hi.z) in the gripper frame, placed by the rotation at roll 0.
-  const Mat3 R = gripperRotation(pose.axis, 0, pose.level_reference);
-  EXPECT_LT((boxes[0].corners[7] - (pose.center + R * geo.outside.hi)).norm(), 1e-9);
-  EXPECT_LT((boxes[2].corners[0] - (pose.center + R * geo.pads[0].lo)).norm(), 1e-9);
 }
 
 TEST_F(ViewerPlan, PairSetCountsMatchThePlanner) {
