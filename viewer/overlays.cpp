@@ -1,0 +1,53 @@
+#include "viewer/overlays.h"
+
+#include <algorithm>
+
+#include "viewer/linking.h"
+#include "viewer/numbers.h"
+
+namespace dg::viewer {
+
+render::Overlay poseOverlay(const DualModel& m, const PlanResult& result, const GripperParams& gripper,
+                            const StepState& step, const PoseReport& rep, const render::PoseOverlayOptions& draw) {
+  if (step.pair < 0 || step.pair >= int(result.pairs.size())) return {};
+  const PairResult& p = result.pairs[size_t(step.pair)];
+  // Each failed criterion's offense, as the step panel checked them one by one.
+  std::vector<Offense> offenses;
+  std::string failed;
+  for (int c = 0; c < 4; ++c) {
+    const CriterionResult& cr = rep.criteria[size_t(c)];
+    if (cr.passed) continue;
+    failed += (failed.empty() ? "" : ", ") + std::to_string(c + 1);
+    if (cr.has_offense) offenses.push_back(cr.offense);
+  }
+  const int point = p.points.empty() ? -1 : std::clamp(step.point, 0, int(p.points.size()) - 1);
+  render::Overlay ov = render::poseOverlay(p, point, rep.have ? std::optional<GraspPose>(rep.pose) : std::nullopt,
+                                           gripper, offenses, draw);
+  ov.current_point = point;
+  if (!rep.have) {
+    ov.caption = "pair " + faceLabel(m, p.fi) + "-" + faceLabel(m, p.fj) + ": no grasp point";
+    return ov;
+  }
+  ov.caption = "pair " + faceLabel(m, p.fi) + "-" + faceLabel(m, p.fj) + ", point " + std::to_string(step.point) +
+               ", roll " + num(rep.roll_deg, 4) + " deg: " + (rep.valid ? "valid" : "fails criterion " + failed);
+  return ov;
+}
+
+PairSetCounts countPairSets(const DualModel& m, const GripperParams& g, int max_faces) {
+  PairSetCounts c;
+  const int n = int(m.faces.size());
+  if (n > max_faces) {
+    c.skipped = true;
+    return c;
+  }
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) {
+      const PairVerdict v = suitablePair(m, i, j, g);
+      if (!v.suitable) continue;
+      const Face &a = m.faces[size_t(i)], &b = m.faces[size_t(j)];
+      ++(a.on_hull && b.on_hull ? c.ch : v.opposite_sides ? c.d : c.s);
+    }
+  return c;
+}
+
+}  // namespace dg::viewer
