@@ -106,6 +106,15 @@ Eigen::Matrix4f Camera::projection(double aspect) const {
   double t = 1.0 / std::tan(0.5 * fov_y_deg * kDeg);
   double n = near_plane, f = far_plane;
   Eigen::Matrix4d p = Eigen::Matrix4d::Zero();
+  if (orthographic) {
+    const double half_h = distance / t, half_w = half_h * aspect;
+    p(0, 0) = 1 / half_w;
+    p(1, 1) = 1 / half_h;
+    p(2, 2) = -2 / (f - n);
+    p(2, 3) = -(f + n) / (f - n);
+    p(3, 3) = 1;
+    return p.cast<float>();
+  }
   p(0, 0) = t / aspect;
   p(1, 1) = t;
   p(2, 2) = (f + n) / (n - f);
@@ -115,8 +124,9 @@ Eigen::Matrix4f Camera::projection(double aspect) const {
 }
 
 Camera fitCamera(const Rotation& rotation, double radius, double aspect, double zoom,
-                 double fov_y_deg) {
+                 double fov_y_deg, bool orthographic) {
   Camera c;
+  c.orthographic = orthographic;
   c.rotation = rotation;
   c.fov_y_deg = fov_y_deg;
   double r = std::isfinite(radius) && radius > 0 ? radius : 1.0;
@@ -127,6 +137,16 @@ Camera fitCamera(const Rotation& rotation, double radius, double aspect, double 
   c.near_plane = std::max(c.distance - 3 * r, c.distance * 1e-3);
   c.far_plane = c.distance + 3 * r;
   return c;
+}
+
+void shiftCamera(Camera& c, double aspect, double fx, double fy) {
+  const Eigen::Matrix4f v = c.view();
+  const Vec3 right = v.block<1, 3>(0, 0).transpose().cast<double>();
+  const Vec3 up = v.block<1, 3>(1, 0).transpose().cast<double>();
+  const double half_h = c.distance * std::tan(0.5 * c.fov_y_deg * kDeg);
+  const double half_w = half_h * aspect;
+  // Moving the camera left makes the scene move right in the image.
+  c.target += -fx * half_w * right + fy * half_h * up;
 }
 
 }  // namespace dg::render

@@ -52,6 +52,9 @@ struct Camera {
   double fov_y_deg = 30;
   Vec3 target = Vec3::Zero();
   double near_plane = 0.01, far_plane = 100;
+  // Parallel projection: the view volume's half-height is distance · tan(fov_y / 2), the
+  // perspective view's extent at the target, so switching keeps the object's size there.
+  bool orthographic = false;
 
   Vec3 eye() const;
   Eigen::Matrix4f view() const;                   // world (model frame) → eye
@@ -60,7 +63,13 @@ struct Camera {
 
 // A camera that shows the sphere of `radius` about the origin whole in a viewport of `aspect`
 // (width/height), with `zoom` > 1 moving closer. radius is clamped to a positive value.
+// Orthographic or not, the sphere fits whole (its parallel outline is smaller than the
+// perspective one from that distance).
 Camera fitCamera(const Rotation& rotation, double radius, double aspect, double zoom = 1.0,
-                 double fov_y_deg = 30);
+                 double fov_y_deg = 30, bool orthographic = false);
+
+// Moves what `camera` shows by (fx, fy) × the visible half-width/half-height at the target
+// (fx > 0: the scene moves right, fy > 0: down), e.g. to keep the object clear of the legend.
+void shiftCamera(Camera& camera, double aspect, double fx, double fy);
 
 }  // namespace dg::render

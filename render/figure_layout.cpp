@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "core/error.h"
+#include "render/text_layout.h"
 
 namespace dg::render {
 
@@ -16,10 +17,10 @@ Scene captionScene(const std::string& title, const std::vector<std::string>& lin
 }
 
 int captionHeight(int lines, float ts) {
-  // The renderer's panel: 4 px inset, padding 3·ts + 4 on each side, the title at ts + 1 plus
-  // 6 px, each line textHeight(ts) + 4 (renderer.cpp, overlayPass); 6 px of air below.
-  const float pad = 3 * ts + 4;
-  return int(std::ceil(4 + 2 * pad + textHeight(ts + 1) + 6 + lines * (textHeight(ts) + 4) + 6));
+  // The renderer's panel (render/text_layout.h): 4 px inset, its padding on each side, the
+  // title's line and one line per note; 6 px of air below.
+  const PanelMetrics m = panelMetrics(Font::standard(), 10 * ts);
+  return int(std::ceil(4 + 2 * m.pad + m.title_line + lines * m.line + 6));
 }
 
 Image renderFigure(Renderer& renderer, const std::vector<FigurePanel>& panels,
@@ -78,16 +79,6 @@ Camera planarCamera(const Vec2& lo, const Vec2& hi, double aspect) {
   c.near_plane = 0.5 * c.distance;
   c.far_plane = 1.5 * c.distance;
   return c;
-}
-
-void shiftCamera(Camera& c, double aspect, double fx, double fy) {
-  const Eigen::Matrix4f v = c.view();
-  const Vec3 right = v.block<1, 3>(0, 0).transpose().cast<double>();
-  const Vec3 up = v.block<1, 3>(1, 0).transpose().cast<double>();
-  const double half_h = c.distance * std::tan(0.5 * c.fov_y_deg * M_PI / 180.0);
-  const double half_w = half_h * aspect;
-  // Moving the camera left makes the scene move right in the image.
-  c.target += -fx * half_w * right + fy * half_h * up;
 }
 
 }  // namespace dg::render

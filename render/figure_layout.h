@@ -17,7 +17,7 @@ struct FigurePanel {
   Scene scene;
   Camera camera;
   Viewport rect;          // where the panel goes in the figure (pixels)
-  float text_scale = 2;   // stb_easy_font pixels per font unit for this panel's text
+  float text_scale = 2;   // text size: 10·text_scale pixels (render/font.h)
 };
 
 struct FigureOptions {
@@ -42,9 +42,5 @@ Image renderFigure(Renderer& renderer, const std::vector<FigurePanel>& panels,
 // A camera looking along −z at the plane z = 0 (x right, y up) that shows the box lo..hi whole
 // in a viewport of `aspect` (width/height), centred. Scene units.
 Camera planarCamera(const Vec2& lo, const Vec2& hi, double aspect);
-
-// Moves what `camera` shows by (fx, fy) × the visible half-width/half-height at the target
-// (fx > 0: the scene moves right, fy > 0: down), e.g. to keep the object clear of the legend.
-void shiftCamera(Camera& camera, double aspect, double fx, double fy);
 
 }  // namespace dg::render

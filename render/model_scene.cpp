@@ -228,6 +228,70 @@ std::vector<std::vector<int>> polarFaces(const DualModel& model) {
 
 // ------------------------------------------------------------------ real view
 
+std::vector<int> largestFaces(const DualModel& m, int count) {
+  std::vector<int> f(m.faces.size());
+  for (size_t k = 0; k < f.size(); ++k) f[k] = int(k);
+  if (count >= 0 && f.size() > size_t(count)) {
+    std::stable_sort(f.begin(), f.end(), [&](int a, int b) { return m.faces[size_t(a)].area > m.faces[size_t(b)].area; });
+    f.resize(size_t(count));
+    std::sort(f.begin(), f.end());
+  }
+  return f;
+}
+
+std::vector<std::vector<int>> sharedDualPoints(const DualModel& m) {
+  const int n = int(m.faces.size());
+  // Equal within 1e-9 of their length: the same plane, read from the same coordinates.
+  constexpr double kRel = 1e-9;
+  double longest = 0;
+  for (const Face& f : m.faces) longest = std::max(longest, f.dual.norm());
+  std::vector<int> by_x(static_cast<size_t>(n)), parent(static_cast<size_t>(n));
+  for (int k = 0; k < n; ++k) by_x[size_t(k)] = parent[size_t(k)] = k;
+  std::sort(by_x.begin(), by_x.end(), [&](int a, int b) { return m.faces[size_t(a)].dual.x() < m.faces[size_t(b)].dual.x(); });
+  auto root = [&](int k) {
+    while (parent[size_t(k)] != k) k = parent[size_t(k)] = parent[size_t(parent[size_t(k)])];
+    return k;
+  };
+  for (size_t i = 0; i < by_x.size(); ++i) {
+    const Vec3& a = m.faces[size_t(by_x[i])].dual;
+    for (size_t j = i + 1; j < by_x.size(); ++j) {
+      const Vec3& b = m.faces[size_t(by_x[j])].dual;
+      if (b.x() - a.x() > kRel * longest) break;
+      if ((a - b).norm() <= kRel * std::max(a.norm(), b.norm())) {
+        const int ra = root(by_x[i]), rb = root(by_x[j]);
+        parent[size_t(std::max(ra, rb))] = std::min(ra, rb);
+      }
+    }
+  }
+  std::vector<std::vector<int>> groups;
+  std::vector<int> slot(static_cast<size_t>(n), -1);
+  for (int k = 0; k < n; ++k) {
+    const int r = root(k);
+    if (slot[size_t(r)] < 0) slot[size_t(r)] = int(groups.size()), groups.emplace_back();
+    groups[size_t(slot[size_t(r)])].push_back(k);
+  }
+  return groups;
+}
+
+std::string dualPointLabel(const DualModel& m, const std::vector<int>& faces) {
+  // Names of one sign, then the sign: "B,C+"; both signs (opposite normals, opposite sides of
+  // the origin) "B+,E-".
+  std::vector<int> sorted = faces;
+  std::sort(sorted.begin(), sorted.end(), [&](int a, int b) {
+    const std::string &x = m.faces[size_t(a)].name, &y = m.faces[size_t(b)].name;
+    return x.size() != y.size() ? x.size() < y.size() : x < y;  // A … Z, AA …
+  });
+  std::string out;
+  for (int sign : {+1, -1}) {
+    std::string names;
+    for (int f : sorted)
+      if (m.faces[size_t(f)].sign == sign) names += (names.empty() ? "" : ",") + m.faces[size_t(f)].name;
+    if (names.empty()) continue;
+    out += (out.empty() ? "" : ",") + names + (sign > 0 ? "+" : "-");
+  }
+  return out;
+}
+
 Scene buildRealScene(const DualModel& m, const Overlay& ov, const RealSceneOptions& o) {
   Scene s;
   s.title = "Real view";
@@ -372,10 +436,18 @@ Scene buildRealScene(const DualModel& m, const Overlay& ov, const RealSceneOptio
     for (const Vec3& p : b.corners) s.radius = std::max(s.radius, p.norm() * 1.05);
   }
   // Face labels (A, B, …), shown only where the face is visible.
-  if (o.labels && nf <= o.max_labels) {
-    for (int f = 0; f < nf; ++f)
-      s.labels.push_back({faceAnchor(m, f), m.faces[size_t(f)].name, kText,
-                          makeId(IdKind::Face, uint32_t(f))});
+  // Face labels (A, B, …), shown only where the face is visible; on a part with more faces
+  // than max_labels only the largest carry one (the layout then drops those without room).
+  if (o.labels && o.max_labels > 0) {
+    const std::vector<int> chosen = largestFaces(m, o.max_labels);
+    for (int f : chosen) {
+      Label l{faceAnchor(m, f), m.faces[size_t(f)].name, kText, makeId(IdKind::Face, uint32_t(f))};
+      l.priority = float(m.faces[size_t(f)].area);
+      s.labels.push_back(std::move(l));
+    }
+    if (int(chosen.size()) < nf)
+      s.notes.push_back("labels on the " + std::to_string(chosen.size()) + " largest of " +
+                        std::to_string(nf) + " faces");
   } else if (o.labels) {
     s.notes.push_back("face labels off: " + std::to_string(nf) + " faces");
   }
@@ -573,12 +645,28 @@ Scene buildDualScene(const DualModel& m, const Overlay& ov, const DualSceneOptio
     }
     addPoint(s.xray_points, Vec3::Zero(), {0.1f, 0.1f, 0.1f, 1}, 3.5f, makeId(IdKind::Axis, 5));
   }
-  if (o.labels && nf <= o.max_labels) {
-    for (int f = 0; f < nf; ++f) {
-      const Face& face = m.faces[size_t(f)];
-      s.labels.push_back({show(face.dual), face.name + (face.sign > 0 ? "+" : "-"), kText,
-                          makeId(IdKind::DualPoint, uint32_t(f)), pr + 4, 0});
+  // One label per dual point, naming every face that has it (coplanar faces share one, §3.1.1:
+  // "B,C+"); the max_labels largest groups by face area when there are more.
+  if (o.labels && o.max_labels > 0) {
+    std::vector<std::vector<int>> groups = sharedDualPoints(m);
+    std::vector<double> area(groups.size(), 0);
+    for (size_t g = 0; g < groups.size(); ++g)
+      for (int f : groups[g]) area[g] += m.faces[size_t(f)].area;
+    std::vector<size_t> order(groups.size());
+    for (size_t g = 0; g < order.size(); ++g) order[g] = g;
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return area[a] > area[b]; });
+    if (order.size() > size_t(o.max_labels)) order.resize(size_t(o.max_labels));
+    for (size_t g : order) {
+      const std::vector<int>& faces = groups[g];
+      Label l{show(m.faces[size_t(faces[0])].dual), dualPointLabel(m, faces), kText,
+              makeId(IdKind::DualPoint, uint32_t(faces[0])), pr + 4, 0};
+      for (size_t k = 1; k < faces.size(); ++k) l.also_anchors.push_back(makeId(IdKind::DualPoint, uint32_t(faces[k])));
+      l.priority = float(area[g]);
+      s.labels.push_back(std::move(l));
     }
+    if (order.size() < groups.size())
+      s.notes.push_back("labels on the " + std::to_string(order.size()) + " largest of " +
+                        std::to_string(groups.size()) + " dual points");
   } else if (o.labels) {
     s.notes.push_back("dual point labels off: " + std::to_string(nf) + " faces");
   }

@@ -48,7 +48,7 @@ struct RealSceneOptions {
   bool hull = false;  // translucent convex hull
   bool table = true, axes = true, labels = true;
   bool face_colors = false;  // a distinct pastel per face instead of one colour
-  int max_labels = 80;       // no face labels beyond this many faces
+  int max_labels = 80;       // labels on at most this many faces, the largest (0: none)
   int max_vertex_points = 20000;
   // Edges: a model with at most `all_edges_up_to` edges draws every model edge (the boundary
   // loops of its merged faces); a denser one draws only feature edges, whose two faces meet at
@@ -66,7 +66,7 @@ struct DualSceneOptions {
   // same direction. r0 = 0 picks 2 × the median |P'|.
   bool compress = true;
   double compress_radius = 0;
-  int max_labels = 80;
+  int max_labels = 80;  // labels on at most this many dual points, of the largest faces (0: none)
   // Dual faces overlap heavily (each spans its vertex's faces' dual points): beyond this many
   // vertices they hide everything and cost fill rate, so they are left out (noted in the view).
   int max_dual_faces = 2000;
@@ -83,6 +83,15 @@ bool drawEdge(const DualModel& model, int edge, int all_edges_up_to, double feat
 // Where face f's label and its ID-pass test point go: the area centroid of its triangles when
 // that lies on the face, otherwise the centroid of its largest triangle. Model frame.
 Vec3 faceAnchor(const DualModel& model, int face);
+
+// The `count` faces of largest area (all when count ≥ the face count), in id order.
+std::vector<int> largestFaces(const DualModel& model, int count);
+// Faces grouped by equal dual points (coplanar faces share one, Fig. 1's B and C): each group in
+// id order, groups in order of their first face. Equal: within 1e-9 of the points' length.
+std::vector<std::vector<int>> sharedDualPoints(const DualModel& model);
+// The label of one dual point shared by `faces`: "B,C+", or "B+,E-" when the signs differ
+// (names in alphabetical order).
+std::string dualPointLabel(const DualModel& model, const std::vector<int>& faces);
 
 // The compression radius r0 the dual view uses for these options (the median rule when 0).
 double dualCompressRadius(const DualModel& model, const DualSceneOptions& options);

@@ -1,6 +1,5 @@
 #include "render/renderer.h"
 
-#include <stb_easy_font.h>
 
 #include <algorithm>
 #include <chrono>
@@ -8,12 +7,14 @@
 #include <cstddef>
 #include <cstring>
 #include <ctime>
+#include <map>
 #include <string>
 
 #include "core/error.h"
 #include "render/gl.h"
 #include "render/ids.h"
 #include "render/shaders.h"
+#include "render/text_layout.h"
 
 namespace dg::render {
 
@@ -27,54 +28,47 @@ bool ViewTransform::project(const Vec3& p, Vec2& pixel) const {
   return std::isfinite(pixel.x()) && std::isfinite(pixel.y());
 }
 
-// ---------------------------------------------------------------- text (stb_easy_font)
+// ---------------------------------------------------------------- text (render/font.h)
 
 namespace {
 
 struct UiVertex {
   float x, y;
   float color[4];
+  float u = -1, v = -1;  // atlas coordinates; u < 0: a solid fill
 };
 
-// stb_easy_font's vertex: x, y, z floats then 4 colour bytes (16 bytes).
-struct EasyFontVertex {
-  float x, y, z;
-  unsigned char c[4];
+// Triangles of one kind: solid fills (px 0) or glyphs of the atlas for pixel size px.
+struct UiBatch {
+  int px = 0;
+  std::vector<UiVertex> v;
 };
-
-void appendText(std::vector<UiVertex>& out, const std::string& text, float x, float y,
-                float scale, const Color& color) {
-  if (text.empty()) return;
-  std::vector<EasyFontVertex> buf(text.size() * 70 + 64);
-  std::string copy = text;
-  unsigned char white[4] = {255, 255, 255, 255};
-  int quads = stb_easy_font_print(0, 0, copy.data(), white, buf.data(),
-                                  int(buf.size() * sizeof(EasyFontVertex)));
-  for (int q = 0; q < quads; ++q) {
-    const EasyFontVertex* v = &buf[size_t(q) * 4];
-    const int order[6] = {0, 1, 2, 0, 2, 3};
-    for (int k : order) {
-      UiVertex u{x + v[k].x * scale, y + v[k].y * scale, {color[0], color[1], color[2], color[3]}};
-      out.push_back(u);
-    }
-  }
+std::vector<UiVertex>& batch(std::vector<UiBatch>& out, int px) {
+  if (out.empty() || out.back().px != px) out.push_back({px, {}});
+  return out.back().v;
 }
 
-// Text with a one-pixel halo so it reads over faces, lines and background alike.
-void appendHaloText(std::vector<UiVertex>& out, const std::string& text, float x, float y,
-                    float scale, const Color& color, const Color& halo) {
-  const float d = std::max(1.0f, scale * 0.5f);
-  for (int dy = -1; dy <= 1; ++dy)
-    for (int dx = -1; dx <= 1; ++dx)
-      if (dx || dy) appendText(out, text, x + dx * d, y + dy * d, scale, halo);
-  appendText(out, text, x, y, scale, color);
+void appendQuad(std::vector<UiVertex>& out, const GlyphQuad& q, const Color& c) {
+  UiVertex a{q.x0, q.y0, {c[0], c[1], c[2], c[3]}, q.s0, q.t0},
+      b{q.x1, q.y0, {c[0], c[1], c[2], c[3]}, q.s1, q.t0},
+      d{q.x1, q.y1, {c[0], c[1], c[2], c[3]}, q.s1, q.t1},
+      e{q.x0, q.y1, {c[0], c[1], c[2], c[3]}, q.s0, q.t1};
+  out.insert(out.end(), {a, b, d, a, d, e});
 }
 
 void appendRect(std::vector<UiVertex>& out, float x0, float y0, float x1, float y1,
                 const Color& c) {
-  UiVertex a{x0, y0, {c[0], c[1], c[2], c[3]}}, b{x1, y0, {c[0], c[1], c[2], c[3]}},
-      d{x1, y1, {c[0], c[1], c[2], c[3]}}, e{x0, y1, {c[0], c[1], c[2], c[3]}};
-  out.insert(out.end(), {a, b, d, a, d, e});
+  appendQuad(out, {x0, y0, x1, y1, -1, -1, -1, -1}, c);
+}
+
+// A segment a → b `w` pixels wide (leader lines).
+void appendSegment(std::vector<UiVertex>& out, const Vec2& a, const Vec2& b, float w, const Color& c) {
+  Vec2 d = b - a;
+  const double len = d.norm();
+  if (len < 1e-6) return;
+  const Vec2 n = Vec2(-d.y(), d.x()) / len * (0.5 * w);
+  auto vert = [&](const Vec2& p) { return UiVertex{float(p.x()), float(p.y()), {c[0], c[1], c[2], c[3]}}; };
+  out.insert(out.end(), {vert(a + n), vert(b + n), vert(b - n), vert(a + n), vert(b - n), vert(a - n)});
 }
 
 void appendDisc(std::vector<UiVertex>& out, float cx, float cy, float r, const Color& c) {
@@ -88,18 +82,19 @@ void appendDisc(std::vector<UiVertex>& out, float cx, float cy, float r, const C
   }
 }
 
+// The text size in pixels for text_scale ts: 10 px per unit (the bitmap font's glyphs at scale
+// ts stood about 7·ts pixels tall, as DejaVu's capitals do at 10·ts).
+float textPixels(float ts) { return 10.0f * ts; }
+
 }  // namespace
 
 int textWidth(const std::string& text, float scale) {
-  std::string copy = text;
-  return int(std::ceil(stb_easy_font_width(copy.data()) * scale));
+  return int(std::ceil(Font::standard().width(text, textPixels(scale))));
 }
-int textHeight(float scale) { return int(std::ceil(8 * scale)); }
+int textHeight(float scale) { return int(std::ceil(Font::standard().lineHeight(textPixels(scale)))); }
 
-// A face's label stays when the overlap polygon drawn on that face covers its anchor.
-bool anchorSeen(std::uint32_t id, std::uint32_t anchor) {
-  return id == anchor ||
-         (idKind(anchor) == IdKind::Face && id == makeId(IdKind::Overlap, idIndex(anchor)));
+float autoTextScale(int view_width, int view_height) {
+  return std::max(1.2f, float(std::min(view_width, view_height)) / 400.0f);
 }
 
 // ---------------------------------------------------------------- GPU buffers
@@ -263,6 +258,50 @@ struct Renderer::Impl {
   Program composite{"composite_vert.glsl", "composite_frag.glsl", "#define MODE_COLOR 1"};
   Program ui{"ui_vert.glsl", "ui_frag.glsl", "#define MODE_COLOR 1"};
   GLuint empty_vao = 0, ui_vao = 0, ui_vbo = 0;
+  const Font& font = Font::standard();
+  struct GpuAtlas {
+    FontAtlas atlas;
+    GLuint texture = 0;
+  };
+  std::map<int, GpuAtlas> atlases;  // by pixel size, baked on first use
+  const GpuAtlas& atlasFor(float px) {
+    const int key = int(std::max(1.0f, std::round(px)));
+    auto it = atlases.find(key);
+    if (it != atlases.end()) return it->second;
+    GpuAtlas g;
+    g.atlas = font.bake(float(key));
+    if (!g.atlas.coverage.empty()) {
+      glGenTextures(1, &g.texture);
+      glBindTexture(GL_TEXTURE_2D, g.texture);
+      glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+      glTexImage2D(GL_TEXTURE_2D, 0, GL_R8, g.atlas.width, g.atlas.height, 0, GL_RED,
+                   GL_UNSIGNED_BYTE, g.atlas.coverage.data());
+      glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+      glBindTexture(GL_TEXTURE_2D, 0);
+    }
+    return atlases.emplace(key, std::move(g)).first->second;
+  }
+  void appendText(std::vector<UiBatch>& out, const std::string& text, float x, float y, float px,
+                  const Color& c) {
+    if (text.empty()) return;
+    const GpuAtlas& a = atlasFor(px);
+    std::vector<GlyphQuad> quads;
+    font.layout(text, x, y, px, a.atlas, quads);
+    auto& v = batch(out, a.texture ? a.atlas.pixel_size : 0);
+    for (const auto& q : quads) appendQuad(v, q, c);
+  }
+  // Text with a halo so it reads over faces, lines and background alike.
+  void appendHaloText(std::vector<UiBatch>& out, const std::string& text, float x, float y,
+                      float px, const Color& c, const Color& halo, float d) {
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+        if (dx || dy) appendText(out, text, x + dx * d, y + dy * d, px, halo);
+    appendText(out, text, x, y, px, c);
+  }
 
   // Per-pass wall times (FrameOptions::profile): glFinish, then the time since the last mark.
   std::vector<Frame::PassTime>* timings = nullptr;
@@ -306,9 +345,11 @@ struct Renderer::Impl {
     glBindBuffer(GL_ARRAY_BUFFER, ui_vbo);
     attrib(0, 2, sizeof(UiVertex), offsetof(UiVertex, x), false, 0);
     attrib(1, 4, sizeof(UiVertex), offsetof(UiVertex, color), false, 0);
+    attrib(2, 2, sizeof(UiVertex), offsetof(UiVertex, u), false, 0);
     glBindVertexArray(0);
   }
   ~Impl() {
+    for (auto& [px, a] : atlases) glDeleteTextures(1, &a.texture);
     freeTargets();
     glDeleteBuffers(1, &ui_vbo);
     glDeleteVertexArrays(1, &ui_vao);
@@ -593,78 +634,84 @@ struct Renderer::Impl {
   }
 
   void overlayPass(const ViewDraw& d, const ViewTransform& t, const IdImage* ids,
-                   const FrameOptions& o) {
+                   const FrameOptions& o, Frame& frame, int view_index) {
     const Scene& s = *d.scene;
-    std::vector<UiVertex> v;
-    const float ts = o.text_scale > 0
-                         ? o.text_scale
-                         : float(std::clamp(std::floor(std::min(d.viewport.width, d.viewport.height) / 380.0), 1.0, 4.0));
-    const Color halo{1, 1, 1, 0.92f};
-    // Labels at their projected positions, hidden when their anchor is not visible.
-    for (const Label& l : s.labels) {
-      Vec2 px;
-      if (!t.project(l.position, px)) continue;
-      if (l.anchor && ids) {
-        bool seen = false;
-        for (int dy = -2; dy <= 2 && !seen; dy += 2)
-          for (int dx = -2; dx <= 2 && !seen; dx += 2)
-            seen = anchorSeen(ids->at(int(px.x()) + dx, int(px.y()) + dy), l.anchor);
-        if (!seen) continue;
+    OverlayLayoutOptions lo;
+    lo.text_px = textPixels(o.text_scale > 0 ? o.text_scale : autoTextScale(d.viewport.width, d.viewport.height));
+    lo.legend = o.legend;
+    const OverlayLayout L = layoutOverlay(s, t, ids, font, lo);
+    const Color halo{1, 1, 1, 0.92f}, ink{0.1f, 0.1f, 0.15f, 1};
+    std::vector<UiBatch> b;
+    const float px = lo.text_px;
+    // Leader lines first, under every text.
+    for (const auto& pl : L.labels) {
+      if (!pl.leader) continue;
+      const Label& l = s.labels[size_t(pl.label)];
+      const Vec2 near(std::clamp(pl.anchor.x(), double(pl.box.x0), double(pl.box.x1)),
+                      std::clamp(pl.anchor.y(), double(pl.box.y0), double(pl.box.y1)));
+      Color c = l.color;
+      c[3] *= 0.7f;
+      appendSegment(batch(b, 0), pl.anchor, near, std::max(1.0f, px / 14), c);
+    }
+    for (const auto& pl : L.labels) {
+      const Label& l = s.labels[size_t(pl.label)];
+      appendHaloText(b, l.text, pl.x, pl.y, px, l.color, halo, L.halo);
+    }
+    if (L.has_panel) {
+      appendRect(batch(b, 0), L.panel.x0, L.panel.y0, L.panel.x1, L.panel.y1, {1, 1, 1, 0.78f});
+      for (size_t k = 0; k < L.lines.size(); ++k) {
+        const auto& line = L.lines[k];
+        const bool first_of_entry = line.role == TextRole::Legend &&
+                                    (k == 0 || L.lines[k - 1].role != TextRole::Legend || L.lines[k - 1].entry != line.entry);
+        if (first_of_entry) {
+          const LegendEntry& e = s.legend[size_t(line.entry)];
+          const float h = L.swatch, x = line.x - h - std::round(0.4f * px);
+          const float cy = line.y + 0.5f * font.lineHeight(px);
+          auto& v = batch(b, 0);
+          switch (e.shape) {
+            case LegendEntry::Shape::Dot: appendDisc(v, x + 0.5f * h, cy, h * 0.45f, e.color); break;
+            case LegendEntry::Shape::Line: appendRect(v, x, cy - 0.08f * h - 0.5f, x + h, cy + 0.08f * h + 0.5f, e.color); break;
+            case LegendEntry::Shape::Swatch: appendRect(v, x, cy - 0.5f * h, x + h, cy + 0.5f * h, e.color); break;
+          }
+        }
+        appendText(b, line.text, line.x, line.y, line.px,
+                   line.role == TextRole::Note ? Color{0.3f, 0.3f, 0.35f, 1} : ink);
       }
-      float x = float(px.x() - d.viewport.x) + l.offset_x;
-      float y = float(px.y() - d.viewport.y) + l.offset_y - textHeight(ts) * 0.5f;
-      if (l.offset_x == 0) x -= textWidth(l.text, ts) * 0.5f;
-      appendHaloText(v, l.text, x, y, ts, l.color, halo);
-    }
-    // Title, legend and notes in the top-left corner on a light panel.
-    const float pad = 6 * ts * 0.5f + 4;
-    const float line_h = textHeight(ts) + 4;
-    float panel_w = textWidth(s.title, ts + 1);
-    for (const auto& e : s.legend) panel_w = std::max(panel_w, float(textWidth(e.text, ts)) + line_h + 6);
-    for (const auto& n : s.notes) panel_w = std::max(panel_w, float(textWidth(n, ts)));
-    float panel_h = (s.title.empty() ? 0 : textHeight(ts + 1) + 6) +
-                    line_h * float(s.legend.size() + s.notes.size());
-    if (panel_h > 0) appendRect(v, 4, 4, 4 + panel_w + 2 * pad, 4 + panel_h + 2 * pad,
-                                {1, 1, 1, 0.78f});
-    float x = 4 + pad, y = 4 + pad;
-    if (!s.title.empty()) {
-      appendText(v, s.title, x, y, ts + 1, {0.1f, 0.1f, 0.15f, 1});
-      y += textHeight(ts + 1) + 6;
-    }
-    for (const auto& e : s.legend) {
-      const float h = line_h - 4, cx = x + h * 0.5f, cy = y + h * 0.5f - 1;
-      switch (e.shape) {
-        case LegendEntry::Shape::Dot: appendDisc(v, cx, cy, h * 0.45f, e.color); break;
-        case LegendEntry::Shape::Line:
-          appendRect(v, x, cy - 1.5f, x + h, cy + 1.5f, e.color);
-          break;
-        case LegendEntry::Shape::Swatch: appendRect(v, x, y, x + h, y + h - 2, e.color); break;
-      }
-      appendText(v, e.text, x + h + 6, y, ts, {0.1f, 0.1f, 0.15f, 1});
-      y += line_h;
-    }
-    for (const auto& n : s.notes) {
-      appendText(v, n, x, y, ts, {0.3f, 0.3f, 0.35f, 1});
-      y += line_h;
     }
     // A view that does not start at the left edge gets a divider line there.
-    if (d.viewport.x > 0) appendRect(v, 0, 0, 2, float(d.viewport.height), {0.55f, 0.55f, 0.58f, 1});
-    drawUi(v, d.viewport);
+    if (d.viewport.x > 0) appendRect(batch(b, 0), 0, 0, 2, float(d.viewport.height), {0.55f, 0.55f, 0.58f, 1});
+    drawUi(b, d.viewport);
     mark("labels and legend");
+
+    // What went where, in image pixels.
+    const float ox = float(d.viewport.x), oy = float(d.viewport.y);
+    auto shifted = [&](TextBox x) { return TextBox{x.x0 + ox, x.y0 + oy, x.x1 + ox, x.y1 + oy}; };
+    for (const auto& pl : L.labels)
+      frame.text.push_back({view_index, TextRole::Label, s.labels[size_t(pl.label)].text, shifted(pl.box),
+                            pl.anchor + Vec2(ox, oy), pl.leader, pl.label});
+    for (const auto& line : L.lines)
+      frame.text.push_back({view_index, line.role, line.text, shifted(line.box), Vec2::Zero(), false, -1});
+    frame.panels.push_back({L.has_panel, shifted(L.panel), L.corner, L.covered, L.hidden});
   }
 
-  void drawUi(const std::vector<UiVertex>& v, const Viewport& vp) {
-    if (v.empty()) return;
+  void drawUi(const std::vector<UiBatch>& batches, const Viewport& vp) {
     glDisable(GL_DEPTH_TEST);
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     ui.use();
     glUniform2f(ui.uniform("u_viewport"), float(vp.width), float(vp.height));
+    glUniform1i(ui.uniform("u_font"), 0);
     glBindVertexArray(ui_vao);
     glBindBuffer(GL_ARRAY_BUFFER, ui_vbo);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(v.size() * sizeof(UiVertex)), v.data(),
-                 GL_STREAM_DRAW);
-    glDrawArrays(GL_TRIANGLES, 0, GLsizei(v.size()));
+    glActiveTexture(GL_TEXTURE0);
+    for (const UiBatch& u : batches) {
+      if (u.v.empty()) continue;
+      glBindTexture(GL_TEXTURE_2D, u.px ? atlases.at(u.px).texture : 0);
+      glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(u.v.size() * sizeof(UiVertex)), u.v.data(),
+                   GL_STREAM_DRAW);
+      glDrawArrays(GL_TRIANGLES, 0, GLsizei(u.v.size()));
+    }
+    glBindTexture(GL_TEXTURE_2D, 0);
     glDisable(GL_BLEND);
     glEnable(GL_DEPTH_TEST);
   }
@@ -753,7 +800,7 @@ Frame Renderer::render(const std::vector<ViewDraw>& views, const FrameOptions& o
   for (size_t i = 0; i < views.size(); ++i) {
     m.setViewport(views[i].viewport);
     m.colorPass(views[i]);
-    m.overlayPass(views[i], frame.views[i], o.id_pass ? &frame.ids : nullptr, o);
+    m.overlayPass(views[i], frame.views[i], o.id_pass ? &frame.ids : nullptr, o, frame, int(i));
   }
   glViewport(0, 0, o.width, o.height);
   glScissor(0, 0, o.width, o.height);

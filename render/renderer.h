@@ -12,6 +12,7 @@
 #include "render/camera.h"
 #include "render/image.h"
 #include "render/scene.h"
+#include "render/text_layout.h"
 
 namespace dg::render {
 
@@ -58,7 +59,10 @@ struct FrameOptions {
   int width = 800, height = 600;  // pixels
   int samples = 4;                // MSAA samples, clamped to [1, GL_MAX_SAMPLES]
   Color background{0.975f, 0.975f, 0.965f, 1.0f};
-  float text_scale = 0;  // stb_easy_font pixels per font unit; 0: from the view size
+  // Text size: 10·text_scale pixels (render/font.h); 0: from each view's size, so that text
+  // scales with the image (autoTextScale).
+  float text_scale = 0;
+  LegendMode legend = LegendMode::Corner;  // where each view's title, legend and notes go
   bool id_pass = true;   // needed for anchored labels and Frame::ids
   bool read_color = true;
   // Finish the GL work after each pass and record its wall time in Frame::timings (profiling;
@@ -73,10 +77,33 @@ struct ViewDraw {
   Viewport viewport;
 };
 
+// A piece of text the frame drew, in image pixels (tests check that none is clipped or
+// overlaps another).
+struct TextItem {
+  int view = 0;  // index into the views rendered
+  TextRole role = TextRole::Label;
+  std::string text;
+  TextBox box;                   // labels: the text with its halo
+  Vec2 anchor = Vec2::Zero();    // labels: the projected position they name
+  bool leader = false;           // labels: moved off the anchor, joined by a line
+  int label = -1;                // labels: index into the view's Scene::labels
+};
+
+// Each view's panel (title, legend, notes) and its label count.
+struct ViewPanel {
+  bool shown = false;
+  TextBox box;
+  int corner = 0;       // 0 top left, 1 top right, 2 bottom left, 3 bottom right
+  int covered = 0;      // solid geometry under the panel (ID pixels; 0: none)
+  int hidden_labels = 0;  // visible labels left out for lack of room
+};
+
 struct Frame {
   Image color;   // empty unless FrameOptions::read_color
   IdImage ids;   // empty unless FrameOptions::id_pass
   std::vector<ViewTransform> views;
+  std::vector<TextItem> text;     // every label and panel line drawn
+  std::vector<ViewPanel> panels;  // one per view
   struct PassTime {
     std::string pass;
     double wall_ms = 0, cpu_ms = 0;  // cpu: this process, all threads (llvmpipe's included)
@@ -108,8 +135,11 @@ private:
   std::unique_ptr<Impl> impl_;
 };
 
-// Text in stb_easy_font's font: width and height in pixels at `scale`.
+// Text in the standard font (render/font.h) at 10·scale pixels: width and line height in pixels.
 int textWidth(const std::string& text, float scale);
 int textHeight(float scale);
+// The text scale a view of that size gets when FrameOptions::text_scale is 0: 1/400 of its
+// shorter side (12 px text at 480, 20 px at 800, 48 px at 1920), at least 1.2.
+float autoTextScale(int view_width, int view_height);
 
 }  // namespace dg::render

@@ -54,6 +54,10 @@ struct Label {
   std::uint32_t anchor = 0;
   // Pixel offset of the text's left edge from the projected position; 0 centres the text.
   float offset_x = 0, offset_y = 0;
+  // More ids any one of which also shows the label (the faces that share one dual point).
+  std::vector<std::uint32_t> also_anchors{};
+  // Labels compete for room in this order (higher first); the ones left over are counted.
+  float priority = 0;
 };
 
 struct LegendEntry {

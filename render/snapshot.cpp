@@ -82,7 +82,7 @@ Snapshot renderSnapshot(Renderer& renderer, const SnapshotScenes& scenes, const 
     d.gpu = &g;
     d.viewport = vp;
     const double aspect = double(vp.width) / double(vp.height);
-    d.camera = fitCamera(o.rotation, s.radius, aspect, zoom);
+    d.camera = fitCamera(o.rotation, s.radius, aspect, zoom, 30, o.orthographic);
     if (is_real && o.distance) {
       d.camera.distance = *o.distance;
       d.camera.near_plane = std::max(*o.distance - 3 * s.radius, *o.distance * 1e-3);
@@ -108,6 +108,48 @@ Snapshot renderSnapshot(Renderer& renderer, const SnapshotScenes& scenes, const 
   fo.id_pass = o.ids || anchored(real) || anchored(dual);
   Snapshot snap;
   snap.frame = renderer.render(views, fo, before_resolve);
+  // The legend's corner covers geometry: fit the view's bounding circle into the larger of the
+  // two strips beside and below/above the legend (moving it into the view's free margin first,
+  // shrinking only what does not fit), then draw again.
+  for (int attempt = 0; attempt < 3 && fo.legend == LegendMode::Corner; ++attempt) {
+    bool again = false;
+    for (size_t i = 0; i < views.size() && i < snap.frame.panels.size(); ++i) {
+      const ViewPanel& p = snap.frame.panels[i];
+      if (!p.shown || p.covered == 0) continue;
+      ViewDraw& d = views[i];
+      const double W = d.viewport.width, H = d.viewport.height, m = 4;
+      const double half_h = d.camera.distance * std::tan(0.5 * d.camera.fov_y_deg * M_PI / 180.0);
+      // The circle that holds the scene (pixels; scenes are fitted about the origin), its centre.
+      const double R = 1.04 * d.scene->radius / half_h * 0.5 * H;
+      Vec2 c;
+      if (!snap.frame.views[i].project(Vec3::Zero(), c)) break;
+      c -= Vec2(d.viewport.x, d.viewport.y);
+      const bool left = !(p.corner & 1), top = !(p.corner & 2);
+      const double bx = left ? p.box.x1 - d.viewport.x : W - (p.box.x0 - d.viewport.x);  // panel extent from its side
+      const double by = top ? p.box.y1 - d.viewport.y : H - (p.box.y0 - d.viewport.y);
+      const double r_side = std::min(R, 0.5 * (W - m - bx)), r_below = std::min(R, 0.5 * (H - m - by));
+      Vec2 target = c;
+      double r = R;
+      if (r_side >= r_below) {
+        r = std::max(r_side, 0.2 * R);
+        target.x() = left ? bx + r : W - bx - r;
+        target.y() = std::clamp(c.y(), r + m, H - m - r);
+      } else {
+        r = std::max(r_below, 0.2 * R);
+        target.y() = top ? by + r : H - by - r;
+        target.x() = std::clamp(c.x(), r + m, W - m - r);
+      }
+      d.camera.distance *= R / r;
+      d.camera.far_plane = d.camera.distance + 3 * d.scene->radius;
+      // Where the circle's centre goes, as fractions of the new half-size (shiftCamera).
+      const double zoom = R / r;
+      const Vec2 from = Vec2(0.5 * W, 0.5 * H) + (c - Vec2(0.5 * W, 0.5 * H)) / zoom;
+      shiftCamera(d.camera, W / H, (target.x() - from.x()) / (0.5 * W), (target.y() - from.y()) / (0.5 * H));
+      again = true;
+    }
+    if (!again) break;
+    snap.frame = renderer.render(views, fo, before_resolve);
+  }
   size_t i = 0;
   if (real) snap.real = snap.frame.views[i++];
   if (dual) snap.dual = snap.frame.views[i++];

@@ -20,9 +20,13 @@ struct SnapshotOptions {
   Rotation rotation;               // shared by both views
   std::optional<double> distance;  // real-view camera distance (model units); unset: fit
   double real_zoom = 1, dual_zoom = 1;
+  bool orthographic = false;       // parallel projection in both views (render/camera.h)
   RealSceneOptions real;
   DualSceneOptions dual;
-  FrameOptions frame;  // background, text scale (size and samples above win)
+  // Background, text scale, legend placement (size and samples above win). With the legend in a
+  // corner and every corner over geometry, the view is drawn smaller and moved away from the
+  // legend until the legend covers nothing (at most three times).
+  FrameOptions frame;
   // The ID image in Snapshot::frame (picking, tests). False: the ID pass runs only where a
   // label's visibility needs it, which spares a second draw of every triangle.
   bool ids = true;

@@ -6,6 +6,7 @@ pkgs=(
   build-essential cmake pkg-config
   libeigen3-dev libassimp-dev libqhull-dev libboost-dev
   libimgui-dev libglfw3-dev libegl-dev libepoxy-dev libgl-dev libstb-dev
+  fonts-dejavu-core  # the snapshot text (render/font.h; without it a bitmap font stands in)
   libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
   libegl-mesa0 libgl1-mesa-dri
   # test-only: oracles and the virtual display

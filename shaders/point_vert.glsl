@@ -21,8 +21,10 @@ void main() {
   vec4 t0 = texelFetch(u_data, inst * 2);
   vec4 vc = u_view * vec4(t0.xyz, 1.0);
   float r_px = t0.w * u_width_scale;
-  // View-space length of r_px pixels at this depth (perspective: 2·depth / (P11 · height)).
-  float radius = r_px * 2.0 * max(-vc.z, 1e-6) / (u_proj[1][1] * u_viewport.y);
+  // View-space length of r_px pixels at this depth (perspective: 2·depth / (P11 · height);
+  // orthographic, P33 = 1: 2 / (P11 · height) at every depth).
+  float depth = u_proj[3][3] > 0.5 ? 1.0 : max(-vc.z, 1e-6);
+  float radius = r_px * 2.0 * depth / (u_proj[1][1] * u_viewport.y);
   vec4 cc = u_proj * vec4(vc.xy, vc.z + radius, 1.0);
   vec4 centre = u_proj * vc;
   vec2 k = kCorner[gl_VertexID - inst * 6];

@@ -181,3 +181,31 @@ TEST(Camera, ModeSwitchesKeepTheView) {
 
 }  // namespace
 }  // namespace dg::render
+
+TEST(Camera, OrthographicKeepsParallelLinesParallelAndSizesAtTheTarget) {
+  // Parallel projection: moving a point along the view direction leaves its image unchanged,
+  // and at the target the orthographic and the perspective view show the same extent.
+  for (double az : {0.0, 35.0, 130.0}) {
+    dg::render::Rotation r;
+    r.azimuth_deg = az;
+    r.elevation_deg = 20;
+    dg::render::Camera persp = dg::render::fitCamera(r, 2.0, 1.5);
+    dg::render::Camera ortho = dg::render::fitCamera(r, 2.0, 1.5, 1.0, 30, true);
+    ASSERT_TRUE(ortho.orthographic);
+    const Eigen::Matrix4f P = ortho.projection(1.5) * ortho.view();
+    const Eigen::Vector3d toward_eye = r.worldToEye().row(2).transpose();
+    auto ndc = [&](const Eigen::Matrix4f& M, const Eigen::Vector3d& p) {
+      Eigen::Vector4f c = M * Eigen::Vector4f(float(p.x()), float(p.y()), float(p.z()), 1.0f);
+      return Eigen::Vector2d(c.x() / c.w(), c.y() / c.w());
+    };
+    const Eigen::Vector3d p(0.7, -0.3, 0.4);
+    EXPECT_LT((ndc(P, p) - ndc(P, p + 1.5 * toward_eye)).norm(), 1e-5);
+    const Eigen::Matrix4f Q = persp.projection(1.5) * persp.view();
+    EXPECT_GT((ndc(Q, p) - ndc(Q, p + 1.5 * toward_eye)).norm(), 1e-2);  // perspective does not
+    // A point on the screen-right axis through the target lands at the same x in both.
+    const Eigen::Vector3d right = r.worldToEye().row(0).transpose();
+    EXPECT_NEAR(ndc(P, 1.2 * right).x(), ndc(Q, 1.2 * right).x(), 1e-5);
+    // The fitted sphere lies inside the orthographic view volume.
+    EXPECT_LT(std::abs(ndc(P, 2.0 * r.worldToEye().row(1).transpose()).y()), 1.0);
+  }
+}
