@@ -1,10 +1,12 @@
 // `dualgrasp snapshot FILE -o OUT.png [--size WxH] [--view both|real|dual] [--camera AZ,EL[,DIST]]
-// [--highlight ...] [--hull] [--ui] [--pair K [--point P] [--roll DEG] [--gripper G]] ...`: renders the real and/or dual view headless (EGL) into
+// [--highlight ...] [--hull] [--ortho] [--legend corner|none] [--info-box]
+// [--pair K [--point P] [--roll DEG] [--gripper G]] ...`: renders the real and/or dual view headless (EGL) into
 // a PNG. Same inputs, same machine → same bytes. The PNG is written whole or not at all.
 #include <imgui.h>
 #include <backends/imgui_impl_opengl3.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -23,8 +25,10 @@
 #include "render/plan_overlay.h"
 #include "core/dual_model.h"
 #include "core/error.h"
+#include "core/feature_names.h"
 #include "core/mesh.h"
 #include "render/context.h"
+#include "render/font.h"
 #include "render/snapshot.h"
 
 namespace dg::app {
@@ -71,7 +75,8 @@ void parseCamera(const std::string& s, render::SnapshotOptions& o) {
   if (v.size() == 3) o.distance = v[2];
 }
 
-// Highlights: face names (A, AB), or f<K>, v<K>, e<K> for face, vertex, edge ids.
+// Highlights: face names (A, AB), vertex names (v(3), where the file names its vertices), or
+// f<K>, v<K>, e<K> for face, vertex, edge ids (core/feature_names.h).
 void parseHighlights(const std::vector<std::string>& items, const DualModel& m,
                      render::Overlay& ov) {
   for (const std::string& raw : items) {
@@ -91,16 +96,36 @@ void parseHighlights(const std::vector<std::string>& items, const DualModel& m,
         (kind == 'f' ? ov.highlight_faces : kind == 'v' ? ov.highlight_vertices : ov.highlight_edges).push_back(k);
         continue;
       }
-      int found = -1;
-      for (int f = 0; f < int(m.faces.size()) && found < 0; ++f)
-        if (m.faces[size_t(f)].name == t) found = f;
-      if (found < 0)
+      if (const int f = findFace(m, t); f >= 0) {
+        ov.highlight_faces.push_back(f);
+      } else if (const int v = findVertex(m, t); v >= 0) {
+        ov.highlight_vertices.push_back(v);
+      } else {
         throw Error("--highlight", "'" + t + "' is neither a face name (A … " +
                                        (m.faces.empty() ? std::string("?") : m.faces.back().name) +
-                                       ") nor f<K>, v<K>, e<K>");
-      ov.highlight_faces.push_back(found);
+                                       "), a vertex name, nor f<K>, v<K>, e<K>");
+      }
     }
   }
+}
+
+// --pair: K, the plan's pair in priority order, or two faces "A,F" (names or ids) of a
+// suitable pair.
+int pairIndex(const std::string& text, const DualModel& m, const PlanResult& plan) {
+  const auto comma = text.find(',');
+  if (comma == std::string::npos) {
+    if (text.empty() || text.size() > 9 || !std::all_of(text.begin(), text.end(), ::isdigit))
+      throw Error("--pair", "expected K (the rank of a suitable pair, 0-based) or two faces A,F, got '" + text + "'");
+    return std::stoi(text);
+  }
+  const std::string a = text.substr(0, comma), b = text.substr(comma + 1);
+  const int fa = findFace(m, a), fb = findFace(m, b);
+  if (fa < 0 || fb < 0) throw Error("--pair", "'" + (fa < 0 ? a : b) + "' is not a face of the model");
+  for (size_t k = 0; k < plan.pairs.size(); ++k) {
+    const PairResult& p = plan.pairs[k];
+    if ((p.fi == fa && p.fj == fb) || (p.fi == fb && p.fj == fa)) return int(k);
+  }
+  throw Error("--pair", m.faces[size_t(fa)].name + ", " + m.faces[size_t(fb)].name + " is not a suitable pair (§7.1.1)");
 }
 
 // Fails early (before loading and rendering) when OUT cannot be written.
@@ -116,10 +141,11 @@ void checkWritable(const std::string& out) {
   checkOutputTarget(out);  // no device, FIFO or symlink (core/output_file.h)
 }
 
-// The viewer's panels drawn by ImGui's OpenGL3 backend into the snapshot (--ui).
-class UiPanels {
+// A small ImGui box with the model's counts and the snapshot's settings (--info-box), drawn by
+// ImGui's OpenGL3 backend into the snapshot. It is not the viewer's panels.
+class InfoBox {
 public:
-  UiPanels(int w, int h) {
+  InfoBox(int w, int h) {
     IMGUI_CHECKVERSION();
     ctx_ = ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();
@@ -131,7 +157,7 @@ public:
     ImGui::StyleColorsLight();
     if (!ImGui_ImplOpenGL3_Init("#version 330 core")) throw Error("--ui", "ImGui OpenGL3 backend failed to start");
   }
-  ~UiPanels() {
+  ~InfoBox() {
     ImGui_ImplOpenGL3_Shutdown();
     ImGui::DestroyContext(ctx_);
   }
@@ -170,17 +196,17 @@ private:
 
 void addSnapshotCommand(CLI::App& root) {
   struct Args {
-    std::string file, out, size = "1600x800", view = "both", camera;
+    std::string file, out, size = "1600x800", view = "both", camera, legend = "corner";
     std::vector<std::string> highlight, backends{"egl"};
     std::optional<int> rest, body;
     int samples = 4, point = 0;
-    std::optional<int> pair;
+    std::optional<std::string> pair;
     double roll = 0;
     GripperChoice gripper;
     double zoom = 1, dual_zoom = 1;
     bool empty_scene = false;
-    bool hull = false, ui = false, face_colors = false, no_compress = false, no_labels = false,
-         no_table = false;
+    bool hull = false, info_box = false, face_colors = false, no_compress = false, no_labels = false,
+         no_table = false, ortho = false;
   };
   auto a = std::make_shared<Args>();
   CLI::App* cmd = root.add_subcommand("snapshot", "Render the real and dual views to a PNG (headless, EGL)");
@@ -196,7 +222,7 @@ void addSnapshotCommand(CLI::App& root) {
   cmd->add_option("--rest", a->rest, "Face id the object rests on");
   cmd->add_option("--body", a->body, "Which closed body of the file to use");
   cmd->add_option("--backend", a->backends, "Context backends to try in order (egl, glfw)")->delimiter(',');
-  cmd->add_option("--pair", a->pair, "Show suitable pair K of the plan (priority order): overlap polygon, grasp points, gripper, verdict");
+  cmd->add_option("--pair", a->pair, "Show suitable pair K of the plan (priority order), or the pair of faces A,F (names or ids): overlap polygon, grasp points, gripper, verdict");
   cmd->add_option("--point", a->point, "With --pair: grasp point P of the pair")->capture_default_str();
   cmd->add_option("--roll", a->roll, "With --pair: roll angle about the grasp axis, degrees")->capture_default_str();
   addGripperOptions(*cmd, a->gripper);
@@ -205,7 +231,11 @@ void addSnapshotCommand(CLI::App& root) {
   cmd->add_flag("--no-compress", a->no_compress, "True-scale dual view (no radial compression)");
   cmd->add_flag("--no-labels", a->no_labels, "No face and dual point labels");
   cmd->add_flag("--no-table", a->no_table, "No table plane");
-  cmd->add_flag("--ui", a->ui, "Draw the viewer's panels into the image");
+  cmd->add_flag("--info-box,--ui", a->info_box,
+                "Draw a small box with the model's counts and these settings (not the viewer's panels; --ui is the old name)");
+  cmd->add_flag("--ortho", a->ortho, "Orthographic (parallel) projection in both views");
+  cmd->add_option("--legend", a->legend, "corner: each view's legend in the corner where it covers no geometry; none: no legend")
+      ->capture_default_str();
   cmd->add_flag("--empty-scene", a->empty_scene,
                 "Render nothing (no FILE): the benchmark's floor for the same image size");
   cmd->footer("Example: dualgrasp snapshot assets/fig1-offcentre-notch.obj -o fig1.png --size 1600x800 --highlight B,C");
@@ -222,6 +252,10 @@ void addSnapshotCommand(CLI::App& root) {
     o.real.labels = o.dual.labels = !a->no_labels;
     o.real.table = o.dual.table = !a->no_table;
     o.dual.compress = !a->no_compress;
+    o.orthographic = a->ortho;
+    if (a->legend == "corner") o.frame.legend = render::LegendMode::Corner;
+    else if (a->legend == "none") o.frame.legend = render::LegendMode::None;
+    else throw Error("--legend", "unknown placement '" + a->legend + "' (use corner or none)");
     o.ids = false;  // the PNG needs only the labels' visibility
     render::validateSnapshotOptions(o);
     checkWritable(a->out);
@@ -261,7 +295,7 @@ void addSnapshotCommand(CLI::App& root) {
         const PlanResult plan = dg::plan(l.model, gripper);
         const PoseChecker checker(l.model, gripper);
         render::PlanOverlayChoice choice;
-        choice.pair = *a->pair;
+        choice.pair = pairIndex(*a->pair, l.model, plan);
         choice.point = a->point;
         choice.roll_deg = a->roll;
         l.overlay = render::planOverlay(l.model, plan, checker, choice).overlay;
@@ -292,8 +326,9 @@ void addSnapshotCommand(CLI::App& root) {
     if (!loaded.note.empty()) std::cerr << loaded.note << "\n";
     if (a->pair) std::cout << ov.caption << "\n";
 
-    std::unique_ptr<UiPanels> ui;
-    if (a->ui) ui = std::make_unique<UiPanels>(o.width, o.height);
+    if (!render::Font::standard().note().empty()) std::cerr << render::Font::standard().note() << "\n";
+    std::unique_ptr<InfoBox> ui;
+    if (a->info_box) ui = std::make_unique<InfoBox>(o.width, o.height);
     std::function<void()> hook;
     if (ui) hook = [&] { ui->draw(m, o, a->file); };
     render::Snapshot snap = render::renderSnapshot(renderer, loaded.scenes, o, hook);

@@ -86,7 +86,9 @@ Json faceJson(const DualModel& m, size_t i) {
 }
 
 Json vertexJson(const DualModel& m, size_t i) {
-  return Json{{"id", i}, {"position", vec(m.vertices[i].position)}, {"faces", m.vertices[i].faces}};
+  Json j{{"id", i}, {"position", vec(m.vertices[i].position)}, {"faces", m.vertices[i].faces}};
+  if (!m.vertices[i].name.empty()) j["name"] = m.vertices[i].name;  // the file's (core/feature_names.h)
+  return j;
 }
 
 Json edgeJson(const Edge& e) { return Json{{"vertices", e.vertices}, {"faces", e.faces}, {"convex", e.convex}}; }

@@ -5,7 +5,9 @@
 #include <map>
 #include <sstream>
 
+#include "core/dual_model.h"
 #include "core/error.h"
+#include "core/feature_names.h"
 #include "core/input_file.h"
 
 namespace dg::app {
@@ -100,6 +102,12 @@ int scriptInt(const ScriptCommand& c, size_t arg) {
   } catch (const std::exception&) {
   }
   throw Error("line " + std::to_string(c.line), "'" + c.verb + "': expected an integer, got '" + s + "'");
+}
+
+int scriptFeature(const ScriptCommand& c, const std::string& kind, size_t arg, const DualModel& m) {
+  const std::string& s = c.args.at(arg);
+  const int k = kind == "face" ? findFace(m, s) : kind == "vertex" ? findVertex(m, s) : -1;
+  return k >= 0 ? k : scriptInt(c, arg);  // an id; out-of-range ids are refused by the caller
 }
 
 double scriptNumber(const ScriptCommand& c, size_t arg) {

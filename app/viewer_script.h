@@ -1,7 +1,7 @@
 #pragma once
 // `dualgrasp view --script FILE`: one command per line, run in the real window (tests, demos).
 //   open PATH | pair K | next-pair | prev-pair | point K | next-point | roll DEG | next-roll |
-//   hover face|vertex|edge K | hover none | toggle NAME [on|off] | run-planner | cancel-planner |
+//   hover face|vertex|edge K (a face or vertex also by name: hover face G) | hover none | toggle NAME [on|off] | run-planner | cancel-planner |
 //   wait-frames N | screenshot PATH | screenshot-ids PATH | camera AZ EL | fit |
 //   expect-error TEXT | expect-no-error | expect-faces N | expect-valid | quit |
 //   start-planner | wait-planner | bench-frames N orbit|hover|pick|ui | msaa auto|1|2|4|8 |
@@ -16,6 +16,10 @@
 #include <cstdint>
 #include <string>
 #include <vector>
+
+namespace dg {
+struct DualModel;
+}
 
 namespace dg::app {
 
@@ -40,6 +44,8 @@ std::vector<ScriptCommand> readScript(const std::string& path);
 
 // Parses an integer / a finite number argument; throws dg::Error("line N", ...) otherwise.
 int scriptInt(const ScriptCommand& c, size_t arg);
+// A face or vertex (`kind` "face" / "vertex") by name (B, v(3)) or id; other kinds: an id.
+int scriptFeature(const ScriptCommand& c, const std::string& kind, size_t arg, const DualModel& model);
 double scriptNumber(const ScriptCommand& c, size_t arg);
 
 }  // namespace dg::app

@@ -136,9 +136,9 @@ void Viewer::runCommand(const ScriptCommand& c) {
     }
     if (c.args.size() != 2) throw Error(where, "hover face|vertex|edge K, or hover none");
     if (!model_) throw Error(where, "no model is open");
-    const int k = scriptInt(c, 1);
-    Link l;
     const std::string& kind = c.args[0];
+    const int k = scriptFeature(c, kind, 1, *model_);
+    Link l;
     const int n = kind == "face" ? int(model_->faces.size()) : kind == "vertex" ? int(model_->vertices.size())
                                                                                  : kind == "edge" ? int(model_->edges.size()) : -1;
     if (n < 0) throw Error(where, "hover: expected face, vertex, edge or none, got '" + kind + "'");

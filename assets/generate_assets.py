@@ -169,6 +169,13 @@ class Model:
             f.write(f"# {len(self.vertices)} vertices, {len(self.triangles())} triangles, "
                     f"{len(self.faces)} planar faces, volume {fmt(self.volume())} mm^3; "
                     f"triangles counter-clockwise seen from outside.\n")
+            # Thesis objects carry their names (core/feature_names.h): each face a group, the
+            # vertices named in the order of the v lines.
+            names = getattr(self, "vertex_names", None)
+            if names:
+                assert len(names) == len(self.vertices)
+                f.write("#@face-names groups\n")
+                f.write("#@vertex-names " + " ".join(names) + "\n")
             f.write(f"o {self.name}\n")
             for i, p in enumerate(self.vertices):
                 f.write(f"v {' '.join(fmt(x) for x in p)}\n")
@@ -176,6 +183,8 @@ class Model:
             faces = sorted(self.faces, key=lambda f: f[0]) if getattr(self, "thesis_order", False) else self.faces
             for label, desc, _, tris in faces:
                 f.write(f"# face {label}: {desc}\n")
+                if names:
+                    f.write(f"g {label}\n")
                 for t in tris:
                     f.write("f " + " ".join(str(i + 1) for i in t) + "\n")
         print(f"wrote {filename}: {len(self.vertices)} V, {len(self.triangles())} T, "
@@ -236,6 +245,7 @@ def fig1(name, notch_x, notch_floor, X=30, Z=20, h=15):
     m = Model(name)
     m.thesis_order = True
     extrusion(m, section, h, FIG1_LABELS)
+    m.vertex_names = [f"v({k + 1})" for k in range(len(m.vertices))]  # the thesis' vertex list
     return m, section
 
 
@@ -360,9 +370,15 @@ def main():
     xl, xs, xt = -30, -15, 30  # spine left wall, spine right wall (slot bottoms), arm tips
     esec = [(xl, zF), (xt, zF), (xt, zE), (xs, zE), (xs, zD), (xt, zD), (xt, zC), (xs, zC),
             (xs, zB), (xt, zB), (xt, zA), (xl, zA)]
-    labels = ["F", "TL", "E", "SL", "D", "TM", "C", "SU", "B", "TU", "A", "L"]
+    # Fig. 12 names the horizontal faces A-F; the others continue the letters: G the spine's
+    # left wall, H and I the upper and lower slot bottoms, J, K, L the upper, middle and lower
+    # arm tips, M the cap y = +15, N the resting face y = -15.
+    labels = ["F", "L", "E", "I", "D", "K", "C", "H", "B", "J", "A", "G"]
     comb = Model("fig12_comb")
-    extrusion(comb, esec, 15, labels, cap_labels=("Y+", "Y-"))
+    extrusion(comb, esec, 15, labels, cap_labels=("M", "N"))
+    # The thesis lists no vertices for Fig. 12: v(1)..v(24) in the file's order (top loop, then
+    # the bottom loop, each from the corner (-30, -25) in x-z).
+    comb.vertex_names = [f"v({k + 1})" for k in range(len(comb.vertices))]
     c = comb.centroid()
     signs = {lab: comb.dual_sign(lab, c) for lab in "ABCDEF"}
     # §6.1, Fig. 12: A+ B- C+ D+ E- F+ with the centroid between C and D.
@@ -376,7 +392,9 @@ def main():
         f"z = {zE} (-), F bottom z = {zF} (+); signs from the volume centroid",
         f"({', '.join(fmt(x) for x in c)}), inside the middle arm. A'F', A'D', A'B', F'E' are",
         "grasp-able pairs; B'C' and E'D' are slot walls facing each other.",
-        "Other faces: L spine left wall, SU/SL slot bottoms, TU/TM/TL arm tips, Y+/Y- caps."])
+        "Other faces: G spine left wall x = -30, H/I upper/lower slot bottoms x = -15,",
+        "J/K/L upper/middle/lower arm tips x = 30 (one plane, one dual point), M cap y = 15,",
+        "N resting face y = -15. Vertices v(1)..v(24) in the order of the v lines."])
 
 
 if __name__ == "__main__":

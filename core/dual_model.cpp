@@ -9,6 +9,7 @@
 #include <cstdio>
 
 #include "core/error.h"
+#include "core/feature_names.h"
 #include "core/parallel.h"
 
 namespace dg {
@@ -816,6 +817,7 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
   // Back to the file frame: the centred frame was the file frame moved by `centre`.
   model.frame.origin_in_file += centre;
   model.frame.centroid_in_file += centre;
+  applyFeatureNames(model, readFeatureNames(loaded.source));  // the file's own names, if any
   return model;
 }
 

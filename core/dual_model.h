@@ -18,7 +18,7 @@
 namespace dg {
 
 struct Face {
-  std::string name;     // A, B, …, Z, AA, AB, … (the thesis labels faces by letters)
+  std::string name;     // A, B, …, Z, AA, AB, … by id, or the file's name (core/feature_names.h)
   Vec3 normal;          // outward unit normal
   double offset = 0;    // d = n·x for x on the face (signed distance of the plane from origin)
   Vec3 dual;            // dual point P' = n/d (§3.1.1)
@@ -34,6 +34,7 @@ struct Face {
 };
 
 struct Vertex {
+  std::string name;  // the file's name for it (core/feature_names.h: v(1), … in the thesis), or empty
   Vec3 position;
   // Faces meeting here, in cyclic order counter-clockwise seen from outside. At least three
   // distinct planes. A face can appear twice when it touches itself at this vertex.

@@ -74,7 +74,7 @@ TEST_F(SnapshotCli, SameCommandTwiceGivesIdenticalBytes) {
   ASSERT_GT(pa.size(), 1000u);
   EXPECT_EQ(pa.substr(1, 3), "PNG");
   EXPECT_TRUE(pa == pb) << "PNG bytes differ between two identical runs";
-  // --ui draws the panels into the picture: a different image of the same size.
+  // --ui (now --info-box) draws its box into the picture: a different image of the same size.
   const std::string c = (dir / "c.png").string();
   CliRun r3 = run("snapshot '" + model + "' -o '" + c + "' --size 320x160 --hull --ui");
   ASSERT_EQ(r3.status, 0) << r3.output;
@@ -173,4 +173,37 @@ TEST_F(SnapshotCli, UnknownPairIndexIsRefused) {
   EXPECT_EQ(ok.status, 0) << ok.output;
   EXPECT_NE(ok.output.find("pair 0"), std::string::npos) << ok.output;
   EXPECT_TRUE(fs::exists(dir / "out/x.png"));
+}
+
+TEST_F(SnapshotCli, FacesAndVerticesByNameOrId) {
+  // The comb's faces by the names of Fig. 12 and by id, vertices by v(K) and v<K>.
+  const std::string comb = std::string(DUALGRASP_SOURCE_DIR) + "/assets/fig12-comb.obj";
+  const std::string png = (dir / "n.png").string();
+  CliRun ok = run("snapshot '" + comb + "' -o '" + png + "' --size 320x160 --highlight 'G,v(3),v4,f2'");
+  EXPECT_EQ(ok.status, 0) << ok.output;
+  CliRun bad = run("snapshot '" + comb + "' -o '" + png + "' --size 320x160 --highlight 'v(99)'");
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.output.find("v(99)"), std::string::npos) << bad.output;
+  // --pair by the faces' names: Fig. 12's A'F' is a suitable pair, B'C' (slot walls) is not.
+  CliRun af = run("snapshot '" + comb + "' -o '" + png + "' --size 320x160 --pair A,F");
+  EXPECT_EQ(af.status, 0) << af.output;
+  EXPECT_TRUE(af.output.find("(A, F;") != std::string::npos || af.output.find("(F, A;") != std::string::npos) << af.output;
+  CliRun bc = run("snapshot '" + comb + "' -o '" + png + "' --size 320x160 --pair B,C");
+  EXPECT_NE(bc.status, 0);
+  EXPECT_NE(bc.output.find("not a suitable pair"), std::string::npos) << bc.output;
+}
+
+TEST_F(SnapshotCli, LegendAndOrthoOptions) {
+  const std::string a = (dir / "a.png").string(), b = (dir / "b.png").string(), c = (dir / "c.png").string();
+  CliRun plain = run("snapshot '" + model + "' -o '" + a + "' --size 320x160");
+  CliRun none = run("snapshot '" + model + "' -o '" + b + "' --size 320x160 --legend none");
+  CliRun ortho = run("snapshot '" + model + "' -o '" + c + "' --size 320x160 --ortho");
+  ASSERT_EQ(plain.status, 0) << plain.output;
+  ASSERT_EQ(none.status, 0) << none.output;
+  ASSERT_EQ(ortho.status, 0) << ortho.output;
+  EXPECT_NE(bytes(a), bytes(b));
+  EXPECT_NE(bytes(a), bytes(c));
+  CliRun bad = run("snapshot '" + model + "' -o '" + a + "' --legend left");
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.output.find("--legend"), std::string::npos) << bad.output;
 }
