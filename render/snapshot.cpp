@@ -11,6 +11,7 @@ namespace dg::render {
 namespace {
 // Below this many faces a scene takes milliseconds and a thread costs more than it saves.
 constexpr size_t kParallelSceneFaces = 5000;
+constexpr int kMinViewForLegendMargin = 320;
 }  // namespace
 
 void validateSnapshotOptions(const SnapshotOptions& o) {
@@ -117,6 +118,8 @@ Snapshot renderSnapshot(Renderer& renderer, const SnapshotScenes& scenes, const 
       const ViewPanel& p = snap.frame.panels[i];
       if (!p.shown || p.covered == 0) continue;
       ViewDraw& d = views[i];
+      // Below 320 pixels a view has no margin to give: the legend stays where it covers least.
+      if (std::min(d.viewport.width, d.viewport.height) < kMinViewForLegendMargin) continue;
       const double W = d.viewport.width, H = d.viewport.height, m = 4;
       const double half_h = d.camera.distance * std::tan(0.5 * d.camera.fov_y_deg * M_PI / 180.0);
       // The circle that holds the scene (pixels; scenes are fitted about the origin), its centre.

@@ -25,7 +25,7 @@ struct SnapshotOptions {
   DualSceneOptions dual;
   // Background, text scale, legend placement (size and samples above win). With the legend in a
   // corner and every corner over geometry, the view is drawn smaller and moved away from the
-  // legend until the legend covers nothing (at most three times).
+  // legend until the legend covers nothing (at most three times; views of at least 320 pixels).
   FrameOptions frame;
   // The ID image in Snapshot::frame (picking, tests). False: the ID pass runs only where a
   // label's visibility needs it, which spares a second draw of every triangle.

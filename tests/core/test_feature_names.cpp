@@ -109,7 +109,7 @@ TEST(FeatureNames, BadDeclarationsAreRefusedNamingTheFile) {
     return p.string();
   };
   const std::string dup = write("dup.obj", "#@face-names groups\n" + tet +
-                                               "g A\nf 1 3 2\ng A\nf 1 2 4\ng B\nf 1 4 3\ng C\nf 2 3 4\n");
+                                               "g A\nf 1 3 2\ng B\nf 1 2 4\ng A\nf 1 4 3\ng C\nf 2 3 4\n");
   const std::string sign = write("sign.obj", "#@vertex-names p q+ r s\n" + tet + "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
   const std::string many = write("many.obj", "#@vertex-names a b c d e\n" + tet + "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n");
   const std::string good = write("good.obj", "#@face-names groups\n#@vertex-names p q r s\n" + tet +

@@ -268,7 +268,7 @@ TEST(PoseCheck, PadOnFaceWithHoleUsesTheLoops) {
   // Hole: square |y|, |z| ≤ 0.5 in plane x = −1 (model), as extra vertices.
   std::vector<int> hole;
   for (auto [yy, zz] : std::vector<std::pair<double, double>>{{-0.5, -0.5}, {0.5, -0.5}, {0.5, 0.5}, {-0.5, 0.5}}) {
-    M.vertices.push_back(Vertex{Vec3(-1, yy, zz), {}});
+    M.vertices.push_back(Vertex{.position = Vec3(-1, yy, zz)});
     hole.push_back(static_cast<int>(M.vertices.size()) - 1);
   }
   M.faces[xm].loops.push_back(hole);
@@ -294,7 +294,7 @@ TEST(PoseCheck, PadFractionOverManyHolesMatchesTheWholePolygon) {
     for (int j = -3; j <= 3; ++j) {
       std::vector<int> hole;
       for (auto [dy, dz] : std::vector<std::pair<double, double>>{{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
-        M.vertices.push_back(Vertex{Vec3(-1, 0.25 * i + 0.06 * dy, 0.25 * j + 0.06 * dz), {}});
+        M.vertices.push_back(Vertex{.position = Vec3(-1, 0.25 * i + 0.06 * dy, 0.25 * j + 0.06 * dz)});
         hole.push_back(static_cast<int>(M.vertices.size()) - 1);
       }
       M.faces[xm].loops.push_back(hole);

@@ -113,7 +113,7 @@ inline DualModel modelFromMesh(TriangleMesh mesh, bool loops = true) {
     f.area += 0.5 * (b - a).cross(c - a).norm();
     M.triangle_face[t] = it->second;
   }
-  for (const auto& p : mesh.positions) M.vertices.push_back(Vertex{p, {}});
+  for (const auto& p : mesh.positions) M.vertices.push_back(Vertex{.position = p});
   for (size_t t = 0; t < mesh.triangles.size(); ++t)
     for (int k = 0; k < 3; ++k) {
       auto& fs = M.vertices[mesh.triangles[t][k]].faces;
