@@ -106,7 +106,7 @@ Image figConcaveDual(Inputs& in) {
   Scene real = buildRealScene(m, none, {});
   real.title = "Real space";
   DualSceneOptions dopt;
-  // The slot walls F, H pass 5 from the centroid (|F'| = 0.2, the rest 0.03-0.085): a smaller
+  // The middle arm's faces C, D pass 5 from the centroid (|C'| = 0.2, the rest 0.03-0.085): a smaller
   // compression radius than the median rule keeps the middle of the dual readable.
   dopt.compress_radius = 0.05;
   Scene dual = buildDualScene(m, none, dopt);
@@ -115,7 +115,7 @@ Image figConcaveDual(Inputs& in) {
       "Fig. 10 / Fig. 12 - A non-convex object with its signed, non-simple dual (sec. 5.6.1, 6.1)",
       {"fig12-comb.obj: the dual faces (one per vertex) cross each other, so the dual of a concave object is not a simple",
        "polyhedron; only the cell around the dual origin (green) is the polar of the convex hull. Signs tell grasp-able pairs:",
-       "B'L', F'H' (opposite sides, both +) and B'D', J'L' (same side, the farther face +); the slot walls D'F', H'J' face each other."});
+       "A'F', A'D' (opposite sides, both +, as sec. 6.1 names them) and A'B', F'E' (same side, the farther face +); the slot walls B'C', E'D' face each other."});
   auto [left, right] = halves(cap);
   separateLabels(dual);
   return compose(in, {cap, panel(real, left, {{10, 65}, 0.95, 0.08, 0.14}),
