@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "core/input_file.h"
 #include "core/output_file.h"
+#include "core/suitable_pairs.h"
 #include "render/ids.h"
 
 namespace dg::app {
@@ -552,18 +553,14 @@ render::Overlay poseOverlay(const DualModel& m, const PlanResult& result, const 
 
 PairSetCounts countPairSets(const DualModel& m, const GripperParams& g, int max_faces) {
   PairSetCounts c;
-  const int n = int(m.faces.size());
-  if (n > max_faces) {
+  if (int(m.faces.size()) > max_faces) {
     c.skipped = true;
     return c;
   }
-  for (int i = 0; i < n; ++i)
-    for (int j = i + 1; j < n; ++j) {
-      const PairVerdict v = suitablePair(m, i, j, g);
-      if (!v.suitable) continue;
-      const Face &a = m.faces[size_t(i)], &b = m.faces[size_t(j)];
-      ++(a.on_hull && b.on_hull ? c.ch : v.opposite_sides ? c.d : c.s);
-    }
+  const SuitablePairs fpo = suitablePairs(m, g);  // the planner's criterion 1 and FPO sets
+  c.ch = fpo.ch;
+  c.d = fpo.d;
+  c.s = fpo.s;
   return c;
 }
 

@@ -110,7 +110,8 @@ struct DualModel {
   double volume = 0;
 
   // The dual object (§3.1.2): dual edge k joins the dual points of edges[k].faces; the dual
-  // face of vertex v is the polygon through the dual points of vertices[v].faces.
+  // face of vertex v is the polygon through the dual points of vertices[v].faces. The one
+  // place of this rule: the dual view (render/model_scene.cpp) draws these.
   std::array<Vec3, 2> dualEdge(int edge) const;
   std::vector<Vec3> dualFace(int vertex) const;
   // Vertex ids of face f's loops flattened (outer first).

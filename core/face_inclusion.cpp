@@ -394,11 +394,6 @@ double FaceInclusion::planeDistance(int f, const Vec3& q) const {
   return F.axis.dot(q) - F.height;
 }
 
-Vec2 FaceInclusion::toFace2D(int f, const Vec3& q) const {
-  const FaceData& F = face(f);
-  return Vec2(F.row_x.dot(q) - F.origin.x(), F.row_y.dot(q) - F.origin.y());
-}
-
 Vec3 FaceInclusion::fromFace2D(int f, const Vec2& p) const {
   const FaceData& F = face(f);
   return (p.x() + F.origin.x()) * F.row_x + (p.y() + F.origin.y()) * F.row_y + F.height * F.axis;

@@ -169,7 +169,6 @@ public:
   // Builds only `face` (the one-off path); locate() on any other face throws dg::Error.
   FaceInclusion(const DualModel& model, int face, const InclusionOptions& options);
 
-  int faceCount() const { return static_cast<int>(faces_.size()); }
   double planeTolerance() const { return plane_tol_; }        // length units
   double boundaryTolerance() const { return boundary_tol_; }  // length units
 
@@ -181,8 +180,7 @@ public:
   Inclusion locate2D(int f, const Vec2& p) const;
   bool onFace(int f, const Vec3& q) const { return isOnFace(locate(f, q)); }
 
-  // Model frame → f's dual frame (orthogonal projection onto the plane), and back onto the plane.
-  Vec2 toFace2D(int f, const Vec3& q) const;
+  // f's dual frame → the point on f's plane (model frame).
   Vec3 fromFace2D(int f, const Vec2& p) const;
   // Signed distance of q from f's plane, positive away from the origin, length units.
   double planeDistance(int f, const Vec3& q) const;

@@ -156,7 +156,8 @@ struct GripperDualModel {
   std::array<GripperPlane, 6> inside;   // G_i
 };
 
-// Plane set of a gripper-frame box placed by `toModel` (gripper → model rotation R, origin c).
+// The six planes of a gripper-frame box placed in the model frame by R (rotation gripper →
+// model) and c (the gripper frame's origin in the model frame).
 // `diagonal` sets the scale below which a plane counts as through the origin (1e-12 × diagonal).
 std::array<GripperPlane, 6> boxPlanes(const GripperBox& box, const Mat3& R, const Vec3& c,
                                       double diagonal);

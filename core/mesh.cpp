@@ -18,6 +18,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/half_edges.h"
 #include "core/import_guard.h"
 #include "core/mesh_readers.h"
 #include "core/self_intersection.h"
@@ -189,11 +190,6 @@ std::vector<int> weldVertices(const std::vector<Vec3>& pts, double tol, double d
   return map;
 }
 
-// Half-edge h = 3·t + k runs from tri[t][k] to tri[t][(k+1)%3].
-inline int heFrom(const std::vector<std::array<int, 3>>& tri, int h) { return tri[h / 3][h % 3]; }
-inline int heTo(const std::vector<std::array<int, 3>>& tri, int h) {
-  return tri[h / 3][(h % 3 + 1) % 3];
-}
 
 double tetVolume6(const Vec3& a, const Vec3& b, const Vec3& c) { return a.dot(b.cross(c)); }
 
@@ -334,72 +330,15 @@ LoadedMesh prepareMesh(const TriangleMesh& raw, const std::string& source,
   const int nt = static_cast<int>(tri.size());
   const int nh = 3 * nt;
 
-  // 3. Outgoing half-edges per vertex (CSR), then match each half-edge with its opposite.
-  std::vector<int> outStart(nv + 1, 0), outList(nh);
-  for (int h = 0; h < nh; ++h) ++outStart[heFrom(tri, h) + 1];
-  std::partial_sum(outStart.begin(), outStart.end(), outStart.begin());
-  {
-    std::vector<int> fill(outStart.begin(), outStart.end() - 1);
-    for (int h = 0; h < nh; ++h) outList[fill[heFrom(tri, h)]++] = h;
-  }
-  // Incoming half-edges per vertex too, so each vertex's edges are counted in O(its degree)
-  // (a cap fanned from one centre vertex has a degree in the hundreds of thousands).
-  std::vector<int> inStart(nv + 1, 0), inList(nh);
-  for (int h = 0; h < nh; ++h) ++inStart[heTo(tri, h) + 1];
-  std::partial_sum(inStart.begin(), inStart.end(), inStart.begin());
-  {
-    std::vector<int> fill(inStart.begin(), inStart.end() - 1);
-    for (int h = 0; h < nh; ++h) inList[fill[heTo(tri, h)]++] = h;
-  }
-  std::vector<int> opp(nh, -1);
-  int openEdges = 0, nonManifold = 0, inconsistent = 0;
-  int firstBad[3] = {-1, -1, -1};  // a half-edge of the first non-manifold, open, inconsistent edge
-  auto noteFirst = [&](int k, int h) { firstBad[k] = firstBad[k] < 0 ? h : std::min(firstBad[k], h); };
-  {
-    // Per neighbour w of u: half-edges u→w (same) and w→u (reverse), the smallest of all of
-    // them, and the last w→u. Each undirected edge is judged once, by its smallest half-edge.
-    std::vector<int> same(nv, 0), reverse(nv, 0), minH(nv, nh), rev(nv, -1), touched;
-    for (int u = 0; u < nv; ++u) {
-      touched.clear();
-      for (int i = outStart[u]; i < outStart[u + 1]; ++i) {
-        const int g = outList[i], w = heTo(tri, g);
-        if (same[w] == 0 && reverse[w] == 0) touched.push_back(w);
-        ++same[w];
-        minH[w] = std::min(minH[w], g);
-      }
-      for (int i = inStart[u]; i < inStart[u + 1]; ++i) {
-        const int g = inList[i], w = heFrom(tri, g);
-        if (same[w] == 0 && reverse[w] == 0) touched.push_back(w);
-        ++reverse[w];
-        minH[w] = std::min(minH[w], g);
-        rev[w] = g;  // inList is in increasing order: the last one
-      }
-      for (int w : touched) {
-        const int h = minH[w];
-        if (heFrom(tri, h) == u) {
-          if (same[w] == 1 && reverse[w] == 1) {
-            opp[h] = rev[w];
-            opp[rev[w]] = h;
-          } else if (same[w] + reverse[w] == 1) {
-            ++openEdges;
-            noteFirst(1, h);
-          } else if (same[w] + reverse[w] == 2) {
-            ++inconsistent;
-            noteFirst(2, h);
-          } else {
-            ++nonManifold;
-            noteFirst(0, h);
-          }
-        }
-        same[w] = reverse[w] = 0;
-        minH[w] = nh;
-        rev[w] = -1;
-      }
-    }
-  }
+  // 3. Match each half-edge with its opposite (core/half_edges.h), counting the edges that
+  // keep the surface from being a closed oriented 2-manifold.
+  const HalfEdges he = matchHalfEdges(tri, nv);
+  const std::vector<int>&outStart = he.outgoing.first, &outList = he.outgoing.order, &opp = he.twin;
+  const int openEdges = he.defects.open, nonManifold = he.defects.non_manifold, inconsistent = he.defects.inconsistent;
+  const std::array<int, 3>& firstBad = he.defects.first;
   if (openEdges + nonManifold + inconsistent > 0) {
     int h = firstBad[0] >= 0 ? firstBad[0] : firstBad[1] >= 0 ? firstBad[1] : firstBad[2];
-    const Vec3 mid = 0.5 * (pos[heFrom(tri, h)] + pos[heTo(tri, h)]);
+    const Vec3 mid = 0.5 * (pos[halfEdgeFrom(tri, h)] + pos[halfEdgeTo(tri, h)]);
     std::string msg = "not a closed 2-manifold solid: " + std::to_string(nonManifold) +
                       " non-manifold edges, " + std::to_string(openEdges) + " open edges";
     if (inconsistent > 0)
@@ -411,7 +350,7 @@ LoadedMesh prepareMesh(const TriangleMesh& raw, const std::string& source,
   // 4. Split pinched vertices: the outgoing half-edges of a vertex form cycles under
   // h -> opp(prev(h)); each cycle is one fan and gets its own vertex.
   std::vector<int> vertexOf(nh);  // vertex at the origin of each half-edge, after splitting
-  for (int h = 0; h < nh; ++h) vertexOf[h] = heFrom(tri, h);
+  for (int h = 0; h < nh; ++h) vertexOf[h] = halfEdgeFrom(tri, h);
   {
     std::vector<char> seen(nh, 0);
     for (int v = 0; v < nv; ++v) {

@@ -12,12 +12,10 @@
 #include "core/dual_model.h"
 #include "core/gripper.h"
 #include "core/overlap.h"
+#include "core/suitable_pairs.h"
 #include "core/validity.h"
 
 namespace dg {
-
-enum class PairSet { ch, d, s };  // FPO_ch, FPO_d − FPO_ch, FPO_s (§7.1.2)
-const char* pairSetName(PairSet s);
 
 struct PlannerOptions {
   int rolls = 36;            // roll angles per point, evenly over 360°, roll 0 first
@@ -28,7 +26,7 @@ struct PlannerOptions {
 };
 
 struct PairResult {
-  int fi = -1, fj = -1;     // fi < fj? no: fi is the face the axis leaves (axis = −n_i)
+  int fi = -1, fj = -1;     // fi < fj; the grasp axis runs from face fi to face fj (−n_i)
   PairSet set = PairSet::d;
   double rank_key = 0;      // (7.1.10): |sgn_i/|f'_i| − sgn_j/|f'_j||
   PairVerdict verdict;      // criterion 1 (suitable, spacing, s, axis)
@@ -75,7 +73,8 @@ struct PlanResult {
 using PlanProgress = std::function<void(double)>;
 
 // Runs the planner. `cancel`, when given and set, stops early (result.cancelled). Throws
-// dg::Error for bad options (rolls < 1, points_per_pair < 1) or a bad gripper.
+// dg::Error for bad options (a roll count or a grasp point count below 1, in those words) or a
+// bad gripper.
 PlanResult plan(const DualModel& model, const GripperParams& gripper, const PlannerOptions& options = {},
                 const PlanProgress& progress = {}, const std::atomic<bool>* cancel = nullptr);
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "core/error.h"
 
@@ -30,7 +31,7 @@ std::vector<RollInterval> rollIntervals(const PoseChecker& checker, const DualMo
   if (!(options.resolution_deg > 0)) throw Error("roll interval resolution must be positive");
   const double step = 360.0 / n;
   auto ok = [&](double deg) {
-    return checker.checkPose(graspPoseFor(model, fi, fj, point, deg * M_PI / 180.0), fi, fj).valid;
+    return checker.checkPose(graspPoseFor(model, fi, fj, point, deg * std::numbers::pi / 180.0), fi, fj).valid;
   };
   // Bisection between a valid roll `in` and an invalid roll `out_deg` (either order on the
   // circle); returns the valid side of the final bracket.
@@ -78,7 +79,7 @@ std::vector<RollInterval> rollIntervals(const PoseChecker& checker, const DualMo
   std::vector<bool> valid(static_cast<size_t>(samples));
   for (int k = 0; k < samples; ++k)
     valid[size_t(k)] =
-        checker.checkPose(graspPoseFor(model, fi, fj, point, (360.0 * k / samples) * M_PI / 180.0), fi, fj).valid;
+        checker.checkPose(graspPoseFor(model, fi, fj, point, (360.0 * k / samples) * std::numbers::pi / 180.0), fi, fj).valid;
   return rollIntervals(checker, model, fi, fj, point, valid, options);
 }
 

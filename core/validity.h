@@ -4,7 +4,7 @@
 //   3. pads on the intended faces (§5.4, §6.8) and no other gripper/object
 //      contact (§5.5.1, (6.9.3), made exact with the §6.2 crossings)       → PoseChecker
 //   4. no gripper/table contact (§5.5.2)                                     → PoseChecker
-// Criterion 2 (the overlap polygon) lives with the planner. Every rejection carries a reason
+// Criterion 2 (the overlap polygon) is core/overlap.h. Every rejection carries a reason
 // code and the offending features. Everything is in the model frame, in the mesh's units.
 #include <array>
 
@@ -121,7 +121,6 @@ public:
 
   const GripperParams& gripper() const { return gripper_; }
   const InterferenceChecker& tree() const { return tree_; }
-  double contactTolerance() const { return eps_; }
 
 private:
   bool partInterferes(int part, const GripperBox& box, const Mat3& R, const Vec3& c,

@@ -443,11 +443,11 @@ Scene buildDualScene(const DualModel& m, const Overlay& ov, const DualSceneOptio
   if (o.dual_edges) {
     const float w = m.edges.size() > 20000 ? 0.9f : 1.4f;
     for (int e = 0; e < int(m.edges.size()); ++e) {
-      const Edge& edge = m.edges[size_t(e)];
       const bool keep = contains(ov.fail_edges, e) || contains(ov.highlight_edges, e) ||
                         drawEdge(m, e, o.all_edges_up_to, o.feature_angle_deg);
       if (!keep) continue;
-      Vec3 a = show(m.faces.at(size_t(edge.faces[0])).dual), b = show(m.faces.at(size_t(edge.faces[1])).dual);
+      const std::array<Vec3, 2> dual = m.dualEdge(e);  // the model's dual edge (§3.1.2)
+      Vec3 a = show(dual[0]), b = show(dual[1]);
       if (contains(ov.fail_edges, e)) addLine(s.lines, a, b, kFail, 4.0f, makeId(IdKind::DualEdge, e));
       else if (contains(ov.highlight_edges, e)) addLine(s.lines, a, b, kHighlight, 3.5f, makeId(IdKind::DualEdge, e));
       else addLine(s.lines, a, b, kDualEdge, w, makeId(IdKind::DualEdge, e));
@@ -459,23 +459,22 @@ Scene buildDualScene(const DualModel& m, const Overlay& ov, const DualSceneOptio
   if (dual_faces) {
     for (int v = 0; v < int(m.vertices.size()); ++v) {
       std::vector<Vec3> poly;
-      for (int f : m.vertices[size_t(v)].faces) poly.push_back(show(m.faces.at(size_t(f)).dual));
+      for (const Vec3& d : m.dualFace(v)) poly.push_back(show(d));
       addPolygonFan(s.translucent, poly, kDualFace, makeId(IdKind::DualFace, uint32_t(v)));
     }
   }
   for (int v : ov.highlight_vertices) {
     if (v < 0 || v >= int(m.vertices.size())) continue;
     std::vector<Vec3> poly;
-    for (int f : m.vertices[size_t(v)].faces) poly.push_back(show(m.faces.at(size_t(f)).dual));
+    for (const Vec3& d : m.dualFace(v)) poly.push_back(show(d));
     addPolygonFan(s.translucent, poly, withAlpha(kHighlight, 0.30f), makeId(IdKind::DualFace, uint32_t(v)));
     for (size_t i = 0; i < poly.size(); ++i)
       addLine(s.lines, poly[i], poly[(i + 1) % poly.size()], kHighlight, 3.0f, makeId(IdKind::DualFace, uint32_t(v)));
   }
   for (int v : ov.fail_vertices) {
     if (v < 0 || v >= int(m.vertices.size())) continue;
-    const auto& fs = m.vertices[size_t(v)].faces;
     std::vector<Vec3> poly;
-    for (int f : fs) poly.push_back(show(m.faces.at(size_t(f)).dual));
+    for (const Vec3& d : m.dualFace(v)) poly.push_back(show(d));
     addPolygonFan(s.translucent, poly, withAlpha(kFail, 0.30f), makeId(IdKind::DualFace, uint32_t(v)));
     for (size_t i = 0; i < poly.size(); ++i)
       addLine(s.lines, poly[i], poly[(i + 1) % poly.size()], kFail, 3.0f, makeId(IdKind::DualFace, uint32_t(v)));

@@ -89,7 +89,6 @@ TEST(Cli, BadInputIsRefusedCleanly) {
       {dir.path.string(), ""},
       {(dir.path / "missing.obj").string(), ""},
       {dir.file("garbage.stl", garbage), ""},
-      {std::string(DUALGRASP_CORPUS_DIR) + "/trimesh/soup.stl", "open edges"},
   };
   for (const auto& [file, hint] : cases) {
     SCOPED_TRACE(file);
@@ -107,6 +106,16 @@ TEST(Cli, BadInputIsRefusedCleanly) {
   RunResult r = runDualgrasp("model " + kAssets + "cube.obj --json /nonexistent-dir/x.json");
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.err.find("/nonexistent-dir/x.json"), std::string::npos);
+  // A real open mesh from the corpus, last: the test skips here when the corpus is absent.
+  const std::string soup = std::string(DUALGRASP_CORPUS_DIR) + "/trimesh/soup.stl";
+  if (!std::filesystem::exists(soup)) GTEST_SKIP() << "corpus not found at " << DUALGRASP_CORPUS_DIR << " (the soup.stl case)";
+  const std::string out = (dir.path / "out.json").string();
+  RunResult s = runDualgrasp("model '" + soup + "' --json " + out);
+  EXPECT_NE(s.status, 0);
+  EXPECT_NE(s.err.find(soup), std::string::npos) << s.err;
+  EXPECT_EQ(std::count(s.err.begin(), s.err.end(), '\n'), 1) << s.err;
+  EXPECT_NE(s.err.find("open edges"), std::string::npos) << s.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
 }
 
 // A part 1 000 diagonals from its file origin in float32: the model and plan documents carry the

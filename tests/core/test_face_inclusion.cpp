@@ -855,7 +855,8 @@ TEST(FaceInclusion, TraceRecordsTheJordanCount) {
   EXPECT_NEAR(tr.plane_distance, 0.5, 1e-15);
 }
 
-TEST(FaceInclusion, QueriesDoNotAllocateAndAreFast) {
+// locate() promises no allocation (core/face_inclusion.h); its speed is a benchmark's business.
+TEST(FaceInclusion, QueriesDoNotAllocate) {
   std::mt19937 rng(12);
   const TestSolid t = randomSolid(rng, true, false);
   const DualModel model = modelFromSolid(t.solid, t.origin, randomMotion(rng));
@@ -874,15 +875,10 @@ TEST(FaceInclusion, QueriesDoNotAllocateAndAreFast) {
     fs.push_back(f);
   }
   const long before = g_allocations.load();
-  const auto t0 = std::chrono::steady_clock::now();
   long on = 0;
   for (size_t i = 0; i < qs.size(); ++i) on += fi.onFace(fs[i], qs[i]);
-  const auto t1 = std::chrono::steady_clock::now();
   EXPECT_EQ(g_allocations.load(), before);
   EXPECT_GT(on, 0);
-  const double ns = std::chrono::duration<double, std::nano>(t1 - t0).count() / qs.size();
-  std::printf("locate: %.1f ns/query over %zu queries, %zu faces, %zu vertices\n", ns, qs.size(),
-              model.faces.size(), model.vertices.size());
 }
 
 TEST(FaceInclusion, OneOffCallMatchesTheClass) {

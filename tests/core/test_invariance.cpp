@@ -16,6 +16,7 @@
 #include <set>
 #include <sstream>
 
+#include "temp_dir.h"
 #include "core/dual_model.h"
 #include "core/error.h"
 #include "core/planner.h"
@@ -24,27 +25,13 @@
 using namespace dg;
 namespace fs = std::filesystem;
 
+using dg::test::TempDir;
+
 namespace {
 
 const fs::path kCorpus = DUALGRASP_CORPUS_DIR;
 const fs::path kAssets = fs::path(DUALGRASP_SOURCE_DIR) / "assets";
 
-class TempDir {
-public:
-  TempDir() {
-    std::random_device rd;
-    path_ = fs::temp_directory_path() / ("dg_test_invariance_" + std::to_string(rd()));
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  fs::path file(const std::string& name) const { return path_ / name; }
-
-private:
-  fs::path path_;
-};
 
 // x' = s R x + t.
 struct Motion {

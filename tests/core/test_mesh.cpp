@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "temp_dir.h"
 #include "core/error.h"
 #include "core/mesh.h"
 
@@ -26,6 +27,8 @@ using dg::LoadedMesh;
 using dg::LoadOptions;
 using dg::TriangleMesh;
 using dg::Vec3;
+
+using dg::test::TempDir;
 
 namespace {
 
@@ -92,27 +95,6 @@ void expectClosedOriented(const TriangleMesh& m, const std::string& what) {
   EXPECT_EQ(bad, 0) << what;
 }
 
-class TempDir {
-public:
-  TempDir() {
-    std::random_device rd;
-    path_ = fs::temp_directory_path() / ("dg_test_mesh_" + std::to_string(rd()));
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  std::string file(const std::string& name, const std::string& contents) const {
-    const fs::path p = path_ / name;
-    std::ofstream(p, std::ios::binary) << contents;
-    return p.string();
-  }
-  const fs::path& path() const { return path_; }
-
-private:
-  fs::path path_;
-};
 
 // The loader must throw dg::Error naming the file, with `fragment` in its message.
 void expectRefused(const std::string& path, const std::string& fragment) {

@@ -15,6 +15,7 @@
 #include <fstream>
 #include <random>
 
+#include "temp_dir.h"
 #include "core/error.h"
 #include "core/mesh.h"
 #include "core/mesh_readers.h"
@@ -23,32 +24,12 @@
 using namespace dg;
 namespace fs = std::filesystem;
 
+using dg::test::TempDir;
+
 namespace {
 
 const fs::path kCorpus = DUALGRASP_CORPUS_DIR;
 
-class TempDir {
-public:
-  TempDir() {
-    std::random_device rd;
-    path_ = fs::temp_directory_path() / ("dg_test_readers_" + std::to_string(rd()));
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  std::string file(const std::string& name, const std::string& content) const {
-    std::ofstream(path_ / name, std::ios::binary) << content;
-    return (path_ / name).string();
-  }
-
-private:
-  fs::path path_;
-
-public:
-  std::string path(const std::string& name) const { return (path_ / name).string(); }
-};
 
 std::string refusal(const std::string& path) {
   try {
@@ -231,8 +212,8 @@ TEST(Readers, PrecisionFollowsTheWriter) {
   TriangleMesh t;
   t.positions = {Vec3(0, 0, 0), Vec3(3000, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)};
   t.triangles = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {2, 0, 3}};
-  writeBinaryStl(t, dir.path("f.stl"));
-  const TriangleMesh s = importMesh(dir.path("f.stl"));
+  writeBinaryStl(t, dir.file("f.stl").string());
+  const TriangleMesh s = importMesh(dir.file("f.stl").string());
   EXPECT_EQ(s.precision.encoding, "float32");
   EXPECT_DOUBLE_EQ(s.precision.quantization, std::ldexp(1.0, -13));  // 3000 in [2^11, 2^12): 2^-12 apart
 }
