@@ -169,33 +169,11 @@ void sortFacets(std::vector<HullFacet>& facets) {
   }
 }
 
-}  // namespace
+// ---- The steps of convexHull.
 
-PlaneFit fitPlane(const std::vector<Vec3>& points, const std::vector<int>& ids, const Vec3& outward) {
-  Vec3 c = Vec3::Zero();
-  for (int k : ids) c += points[size_t(k)];
-  c /= double(ids.size());
-  Vec3 n = outward;
-  if (ids.size() > 3) {
-    Mat3 cov = Mat3::Zero();
-    for (int k : ids) cov += (points[size_t(k)] - c) * (points[size_t(k)] - c).transpose();
-    Eigen::SelfAdjointEigenSolver<Mat3> es(cov);
-    const Vec3 e = es.eigenvectors().col(0);
-    if (e.allFinite() && e.norm() > 0.5) n = e.dot(outward) < 0 ? -e : e;
-  }
-  n.normalize();
-  return {n, n.dot(c)};
-}
-
-std::vector<HullFacet> convexHull(const std::vector<Vec3>& points, const HullOptions& options) {
-  if (points.size() < 4) throw Error("convex hull needs at least 4 points");
-  Vec3 lo = points[0], hi = points[0];
-  for (const Vec3& p : points) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  const double diag = (hi - lo).norm();
-  const Vec3 centre = 0.5 * (lo + hi);  // qhull works best near the origin
+// qhull's facets of the points (shifted by −centre while it runs): joggled first, qhull's own
+// merging where that fails. Throws dg::Error when the points span no volume.
+RawFacets qhullFacets(const std::vector<Vec3>& points, const Vec3& centre, double diag) {
   std::vector<coordT> coords;
   auto centred = [&]() -> std::vector<coordT>& {
     coords.resize(points.size() * 3);
@@ -203,7 +181,6 @@ std::vector<HullFacet> convexHull(const std::vector<Vec3>& points, const HullOpt
       for (int k = 0; k < 3; ++k) coords[3 * i + k] = points[i][k] - centre[k];
     return coords;
   };
-
   // QJ: qhull on joggled input, so every facet is a simplex and no point is exactly coplanar;
   // the merge below (tolerances far above the joggle) rebuilds the planar facets. Unjoggled runs
   // are quadratic on flat facets with many points: qhull's own merging ("Qt") in the points of
@@ -223,46 +200,47 @@ std::vector<HullFacet> convexHull(const std::vector<Vec3>& points, const HullOpt
   int code = runQhull(centred(), centre, joggled, quiet, raw);
   if (quiet) std::fclose(quiet);
   if (code || raw.size() == 0) code = runQhull(centred(), centre, "Qt", nullptr, raw);
-  coords = {};
   if (code || raw.size() == 0) throw Error("the points span no volume (qhull could not build a hull)");
+  return raw;
+}
 
-  // Merge triangles of one plane: equal normals within the angle and equal offsets.
-  const double cos_tol = std::cos(options.coplanar_angle);
-  const double off_tol = options.coplanar_offset * diag;
+// Facets in the order of their sorted point lists, so that the result does not depend on
+// the order of qhull's facet list; renumbered so that facet i is the i-th.
+void sortRawFacets(RawFacets& raw) {
   const size_t nraw = raw.size();
-  // Facets in the order of their sorted point lists, so that the result does not depend on
-  // the order of qhull's facet list; renumbered so that facet i is the i-th.
-  {
-    std::vector<int> key(raw.ids);
-    for (size_t f = 0; f < nraw; ++f) std::sort(key.begin() + raw.first[f], key.begin() + raw.first[f + 1]);
-    std::vector<int> ord(nraw);
-    std::iota(ord.begin(), ord.end(), 0);
-    std::sort(ord.begin(), ord.end(), [&](int a, int b) {
-      return std::lexicographical_compare(key.begin() + raw.first[a], key.begin() + raw.first[a + 1],
-                                          key.begin() + raw.first[b], key.begin() + raw.first[b + 1]);
-    });
-    RawFacets sorted;
-    sorted.normal.reserve(nraw);
-    sorted.offset.reserve(nraw);
-    sorted.first.reserve(nraw + 1);
-    sorted.ids.reserve(raw.ids.size());
-    for (size_t i = 0; i < nraw; ++i) {
-      const int f = ord[i];
-      sorted.normal.push_back(raw.normal[f]);
-      sorted.offset.push_back(raw.offset[f]);
-      sorted.ids.insert(sorted.ids.end(), raw.ids.begin() + raw.first[f], raw.ids.begin() + raw.first[f + 1]);
-      sorted.first.push_back(int(sorted.ids.size()));
-      sorted.cids.insert(sorted.cids.end(), raw.cids.begin() + raw.cfirst[f], raw.cids.begin() + raw.cfirst[f + 1]);
-      sorted.cfirst.push_back(int(sorted.cids.size()));
-    }
-    raw = std::move(sorted);
+  std::vector<int> key(raw.ids);
+  for (size_t f = 0; f < nraw; ++f) std::sort(key.begin() + raw.first[f], key.begin() + raw.first[f + 1]);
+  std::vector<int> ord(nraw);
+  std::iota(ord.begin(), ord.end(), 0);
+  std::sort(ord.begin(), ord.end(), [&](int a, int b) {
+    return std::lexicographical_compare(key.begin() + raw.first[a], key.begin() + raw.first[a + 1],
+                                        key.begin() + raw.first[b], key.begin() + raw.first[b + 1]);
+  });
+  RawFacets sorted;
+  sorted.normal.reserve(nraw);
+  sorted.offset.reserve(nraw);
+  sorted.first.reserve(nraw + 1);
+  sorted.ids.reserve(raw.ids.size());
+  for (size_t i = 0; i < nraw; ++i) {
+    const int f = ord[i];
+    sorted.normal.push_back(raw.normal[f]);
+    sorted.offset.push_back(raw.offset[f]);
+    sorted.ids.insert(sorted.ids.end(), raw.ids.begin() + raw.first[f], raw.ids.begin() + raw.first[f + 1]);
+    sorted.first.push_back(int(sorted.ids.size()));
+    sorted.cids.insert(sorted.cids.end(), raw.cids.begin() + raw.cfirst[f], raw.cids.begin() + raw.cfirst[f + 1]);
+    sorted.cfirst.push_back(int(sorted.cids.size()));
   }
+  raw = std::move(sorted);
+}
+
+std::vector<char> refitTriangles(RawFacets& raw, const std::vector<Vec3>& points, double angle, double off_tol) {
+  const size_t nraw = raw.size();
   // Each triangle's plane again from the input points (qhull's normals are of the joggled
   // points). A sliver, whose height is so small that moving a point by the offset tolerance
   // tilts it beyond the angle (three nearly collinear rim points of a gear's cap), has no
   // trustworthy normal: it joins a facet that holds its points within the offset instead.
   std::vector<char> sliver(nraw, 0);
-  const double min_height = off_tol / std::max(options.coplanar_angle, 1e-12);
+  const double min_height = off_tol / std::max(angle, 1e-12);
   for (size_t f = 0; f < nraw; ++f) {
     if (raw.first[f + 1] - raw.first[f] != 3) continue;
     const int* t = raw.ids.data() + raw.first[f];
@@ -276,16 +254,33 @@ std::vector<HullFacet> convexHull(const std::vector<Vec3>& points, const HullOpt
     raw.normal[f] = n.dot(raw.normal[f]) < 0 ? Vec3(-n.normalized()) : Vec3(n.normalized());
     raw.offset[f] = raw.normal[f].dot(a);
   }
-  std::vector<int> group(nraw, -1);
-  // Seeds and members of each group: the seed's plane decides membership, so no chain of
-  // nearly coplanar facets on a curved surface drifts into one.
+  return sliver;
+}
+
+// Groups of coplanar facets, each with its seed: facet i's group is group[i] (−1: a sliver not
+// yet placed), members[g] its facets, seed[g] the facet whose plane decides membership.
+struct FacetGroups {
+  std::vector<int> group;
   std::vector<size_t> seed;
   std::vector<std::vector<size_t>> members;
+};
+
+FacetGroups groupCoplanarFacets(const RawFacets& raw, const std::vector<char>& sliver, const std::vector<Vec3>& points,
+                                double angle, double off_tol) {
+  const size_t nraw = raw.size();
+  const double cos_tol = std::cos(angle);
+  FacetGroups fg;
+  std::vector<int>& group = fg.group;
+  group.assign(nraw, -1);
+  std::vector<size_t>& seed = fg.seed;
+  std::vector<std::vector<size_t>>& members = fg.members;
+  // Seeds and members of each group: the seed's plane decides membership, so no chain of
+  // nearly coplanar facets on a curved surface drifts into one.
   {
     std::vector<Vec3> normals(raw.normal);
     for (size_t f = 0; f < nraw; ++f)
       if (sliver[f]) normals[f] = Vec3::Constant(1e9);  // far from every unit normal's cells
-    NormalGrid grid(normals, options.coplanar_angle);
+    NormalGrid grid(normals, angle);
     std::vector<int> candidates;
     for (size_t i = 0; i < nraw; ++i) {
       if (group[i] >= 0 || sliver[i]) continue;
@@ -320,6 +315,15 @@ std::vector<HullFacet> convexHull(const std::vector<Vec3>& points, const HullOpt
       }
     }
   }
+  return fg;
+}
+
+void placeSlivers(const RawFacets& raw, const std::vector<char>& sliver, const std::vector<Vec3>& points,
+                  double off_tol, FacetGroups& fg) {
+  const size_t nraw = raw.size();
+  std::vector<int>& group = fg.group;
+  std::vector<size_t>& seed = fg.seed;
+  std::vector<std::vector<size_t>>& members = fg.members;
   // Slivers: into the group, among those holding one of their points, whose seed plane is
   // nearest to all three points (within the offset). Breadth first, since a fan of slivers
   // (a cap's rim) reaches a group only through other slivers; what is left over forms groups
@@ -393,6 +397,13 @@ std::vector<HullFacet> convexHull(const std::vector<Vec3>& points, const HullOpt
       members[size_t(group[f])].push_back(f);
     }
   }
+}
+
+// One facet per group: its points (vertices and qhull's coplanar points), qhull's triangles,
+// the plane refitted to all points along the seed's normal, boundary, area, dual point.
+std::vector<HullFacet> mergedFacets(const RawFacets& raw, const FacetGroups& fg, const std::vector<Vec3>& points) {
+  const std::vector<size_t>& seed = fg.seed;
+  const std::vector<std::vector<size_t>>& members = fg.members;
   std::vector<HullFacet> out;
   out.reserve(members.size());
   FacetBuilder build;
@@ -411,6 +422,44 @@ std::vector<HullFacet> convexHull(const std::vector<Vec3>& points, const HullOpt
     build.finish(points, raw.normal[seed[g]], h);
     out.push_back(std::move(h));
   }
+  return out;
+}
+
+}  // namespace
+
+PlaneFit fitPlane(const std::vector<Vec3>& points, const std::vector<int>& ids, const Vec3& outward) {
+  Vec3 c = Vec3::Zero();
+  for (int k : ids) c += points[size_t(k)];
+  c /= double(ids.size());
+  Vec3 n = outward;
+  if (ids.size() > 3) {
+    Mat3 cov = Mat3::Zero();
+    for (int k : ids) cov += (points[size_t(k)] - c) * (points[size_t(k)] - c).transpose();
+    Eigen::SelfAdjointEigenSolver<Mat3> es(cov);
+    const Vec3 e = es.eigenvectors().col(0);
+    if (e.allFinite() && e.norm() > 0.5) n = e.dot(outward) < 0 ? -e : e;
+  }
+  n.normalize();
+  return {n, n.dot(c)};
+}
+
+std::vector<HullFacet> convexHull(const std::vector<Vec3>& points, const HullOptions& options) {
+  if (points.size() < 4) throw Error("convex hull needs at least 4 points");
+  Vec3 lo = points[0], hi = points[0];
+  for (const Vec3& p : points) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const double diag = (hi - lo).norm();
+  const Vec3 centre = 0.5 * (lo + hi);  // qhull works best near the origin
+  RawFacets raw = qhullFacets(points, centre, diag);
+  // Merge triangles of one plane: equal normals within the angle and equal offsets.
+  const double off_tol = options.coplanar_offset * diag;
+  sortRawFacets(raw);
+  const std::vector<char> sliver = refitTriangles(raw, points, options.coplanar_angle, off_tol);
+  FacetGroups groups = groupCoplanarFacets(raw, sliver, points, options.coplanar_angle, off_tol);
+  placeSlivers(raw, sliver, points, off_tol, groups);
+  std::vector<HullFacet> out = mergedFacets(raw, groups, points);
   sortFacets(out);
   return out;
 }

@@ -19,11 +19,15 @@
 
 #include "core/error.h"
 #include "core/half_edges.h"
+#include "core/mesh_steps.h"
 #include "core/import_guard.h"
 #include "core/mesh_readers.h"
 #include "core/self_intersection.h"
 
 namespace dg {
+
+using namespace mesh_steps;
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -33,16 +37,6 @@ constexpr const char* kExtensions[] = {"obj", "stl", "ply", "off", "gltf", "glb"
 std::string lower(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return s;
-}
-
-std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-
-std::string fmtPoint(const Vec3& p) {
-  return "(" + fmt(p.x()) + ", " + fmt(p.y()) + ", " + fmt(p.z()) + ")";
 }
 
 // assimp's messages repeat the path and end in odd punctuation; our Error already names the file.
@@ -100,98 +94,6 @@ void checkFinite(const std::vector<Vec3>& positions, const std::string& source) 
     throw Error(source, std::to_string(bad) + " vertices have non-finite coordinates (first: vertex " +
                             std::to_string(first) + ")");
 }
-
-// ---- welding: spatial hash grid with cells of at least twice the tolerance, so a point's
-// neighbours within the tolerance lie in the 2×2×2 cells on its nearer sides ----
-struct CellKey {
-  std::int64_t x, y, z;
-  bool operator==(const CellKey&) const = default;
-};
-inline std::uint64_t cellHash(const CellKey& k) {
-  std::uint64_t h = static_cast<std::uint64_t>(k.x) * 0x9E3779B97F4A7C15ull;
-  h ^= static_cast<std::uint64_t>(k.y) * 0xC2B2AE3D27D4EB4Full + (h << 6) + (h >> 2);
-  h ^= static_cast<std::uint64_t>(k.z) * 0x165667B19E3779F9ull + (h << 6) + (h >> 2);
-  return h ^ (h >> 29);
-}
-
-// Open-addressing map cell -> int in one flat allocation (a node-based map allocates per cell).
-class CellTable {
-public:
-  explicit CellTable(std::size_t n) {
-    std::size_t cap = 16;
-    while (cap < 2 * n + 16) cap *= 2;
-    mask_ = cap - 1;
-    keys_.resize(cap);
-    values_.assign(cap, -1);
-  }
-  // The slot of `key`: values()[slot] is −1 when the cell is empty.
-  std::size_t slot(const CellKey& key) const {
-    std::size_t i = cellHash(key) & mask_;
-    while (values_[i] >= 0 && !(keys_[i] == key)) i = (i + 1) & mask_;
-    return i;
-  }
-  int value(std::size_t slot) const { return values_[slot]; }
-  void set(std::size_t slot, const CellKey& key, int value) {
-    keys_[slot] = key;
-    values_[slot] = value;
-  }
-
-private:
-  std::size_t mask_ = 0;
-  std::vector<CellKey> keys_;
-  std::vector<int> values_;
-};
-
-// Maps each input vertex to a welded id; ids follow first occurrence in the input, and each
-// welded vertex sits at the position of its first input vertex.
-std::vector<int> weldVertices(const std::vector<Vec3>& pts, double tol, double diag,
-                              std::vector<Vec3>& welded) {
-  const std::size_t n = pts.size();
-  // Cells no finer than 1e-12·diag keep the integer cell indices small.
-  const double cell = std::max(2.0 * tol, 1e-12 * diag);
-  const double tol2 = tol * tol;
-  Vec3 lo = pts.empty() ? Vec3::Zero() : pts[0];
-  for (const Vec3& p : pts) lo = lo.cwiseMin(p);
-
-  CellTable head(n);  // cell -> most recent welded id in it
-  std::vector<int> next;  // welded id -> next welded id in the same cell
-  next.reserve(n);
-  welded.clear();
-  welded.reserve(n);
-  std::vector<int> map(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 q = (pts[i] - lo) / cell;
-    const std::int64_t c[3] = {static_cast<std::int64_t>(std::floor(q.x())),
-                               static_cast<std::int64_t>(std::floor(q.y())),
-                               static_cast<std::int64_t>(std::floor(q.z()))};
-    int side[3];
-    for (int a = 0; a < 3; ++a) side[a] = (q[a] - static_cast<double>(c[a]) < 0.5) ? -1 : 1;
-    int found = -1;
-    for (int corner = 0; corner < 8 && found < 0; ++corner) {
-      const CellKey key{c[0] + ((corner & 1) ? side[0] : 0), c[1] + ((corner & 2) ? side[1] : 0),
-                        c[2] + ((corner & 4) ? side[2] : 0)};
-      for (int w = head.value(head.slot(key)); w >= 0; w = next[w]) {
-        if ((welded[w] - pts[i]).squaredNorm() <= tol2) {
-          found = w;
-          break;
-        }
-      }
-    }
-    if (found < 0) {
-      found = static_cast<int>(welded.size());
-      welded.push_back(pts[i]);
-      const CellKey own{c[0], c[1], c[2]};
-      const std::size_t slot = head.slot(own);
-      next.push_back(head.value(slot));
-      head.set(slot, own, found);
-    }
-    map[i] = found;
-  }
-  return map;
-}
-
-
-double tetVolume6(const Vec3& a, const Vec3& b, const Vec3& c) { return a.dot(b.cross(c)); }
 
 }  // namespace
 
@@ -309,152 +211,33 @@ LoadedMesh prepareMesh(const TriangleMesh& raw, const std::string& source,
 
   // 2. Remap triangles, skipping degenerate ones.
   const double minArea2 = 2.0 * options.degenerate_area * diag * diag;  // |cross| = 2·area
-  std::vector<std::array<int, 3>> tri;
-  tri.reserve(raw.triangles.size());
-  for (const auto& t : raw.triangles) {
-    const std::array<int, 3> w = {weldMap[t[0]], weldMap[t[1]], weldMap[t[2]]};
-    const bool repeated = w[0] == w[1] || w[1] == w[2] || w[0] == w[2];
-    if (repeated || (pos[w[1]] - pos[w[0]]).cross(pos[w[2]] - pos[w[0]]).norm() < minArea2) {
-      ++result.degenerate_triangles;
-      continue;
-    }
-    tri.push_back(w);
-  }
+  TriangleList tri = weldedTriangles(raw.triangles, weldMap, pos, minArea2, &result.degenerate_triangles);
   const std::string skipped =
       result.degenerate_triangles > 0
           ? " (" + std::to_string(result.degenerate_triangles) + " degenerate triangles skipped)"
           : std::string{};
   if (tri.empty()) throw Error(source, "no non-degenerate triangles" + skipped);
 
-  const int nv = static_cast<int>(pos.size());
-  const int nt = static_cast<int>(tri.size());
-  const int nh = 3 * nt;
+  // 3. Match each half-edge with its opposite (core/half_edges.h); refuse what is not a
+  // closed oriented 2-manifold.
+  const HalfEdges he = matchHalfEdges(tri, int(pos.size()));
+  if (he.defects.count() > 0) throw Error(source, manifoldDefects(he.defects, tri, pos) + skipped);
 
-  // 3. Match each half-edge with its opposite (core/half_edges.h), counting the edges that
-  // keep the surface from being a closed oriented 2-manifold.
-  const HalfEdges he = matchHalfEdges(tri, nv);
-  const std::vector<int>&outStart = he.outgoing.first, &outList = he.outgoing.order, &opp = he.twin;
-  const int openEdges = he.defects.open, nonManifold = he.defects.non_manifold, inconsistent = he.defects.inconsistent;
-  const std::array<int, 3>& firstBad = he.defects.first;
-  if (openEdges + nonManifold + inconsistent > 0) {
-    int h = firstBad[0] >= 0 ? firstBad[0] : firstBad[1] >= 0 ? firstBad[1] : firstBad[2];
-    const Vec3 mid = 0.5 * (pos[halfEdgeFrom(tri, h)] + pos[halfEdgeTo(tri, h)]);
-    std::string msg = "not a closed 2-manifold solid: " + std::to_string(nonManifold) +
-                      " non-manifold edges, " + std::to_string(openEdges) + " open edges";
-    if (inconsistent > 0)
-      msg += ", " + std::to_string(inconsistent) + " inconsistently oriented edges";
-    msg += " (one at " + fmtPoint(mid) + ")" + skipped;
-    throw Error(source, msg);
-  }
-
-  // 4. Split pinched vertices: the outgoing half-edges of a vertex form cycles under
-  // h -> opp(prev(h)); each cycle is one fan and gets its own vertex.
-  std::vector<int> vertexOf(nh);  // vertex at the origin of each half-edge, after splitting
-  for (int h = 0; h < nh; ++h) vertexOf[h] = halfEdgeFrom(tri, h);
-  {
-    std::vector<char> seen(nh, 0);
-    for (int v = 0; v < nv; ++v) {
-      int fans = 0;
-      for (int i = outStart[v]; i < outStart[v + 1]; ++i) {
-        const int start = outList[i];
-        if (seen[start]) continue;
-        const int id = fans++ == 0 ? v : static_cast<int>(pos.size());
-        if (id != v) pos.push_back(pos[v]);
-        int g = start;
-        do {
-          seen[g] = 1;
-          vertexOf[g] = id;
-          const int prev = 3 * (g / 3) + (g % 3 + 2) % 3;
-          g = opp[prev];
-        } while (g != start);
-      }
-      if (fans > 1) ++result.split_vertices;
-    }
-    for (int h = 0; h < nh; ++h) tri[h / 3][h % 3] = vertexOf[h];
-  }
+  // 4. Split pinched vertices, one vertex per fan.
+  result.split_vertices = splitPinchedVertices(tri, pos, he);
 
   // 5. Bodies: triangles connected across edges.
-  std::vector<int> bodyOf(nt, -1);
-  std::vector<int> bodyFirst;  // first triangle of each body (discovery order)
-  {
-    std::vector<int> stack;
-    for (int t0 = 0; t0 < nt; ++t0) {
-      if (bodyOf[t0] >= 0) continue;
-      const int b = static_cast<int>(bodyFirst.size());
-      bodyFirst.push_back(t0);
-      bodyOf[t0] = b;
-      stack.push_back(t0);
-      while (!stack.empty()) {
-        const int t = stack.back();
-        stack.pop_back();
-        for (int k = 0; k < 3; ++k) {
-          const int n = opp[3 * t + k] / 3;
-          if (bodyOf[n] < 0) {
-            bodyOf[n] = b;
-            stack.push_back(n);
-          }
-        }
-      }
-    }
-  }
-  const int nb = static_cast<int>(bodyFirst.size());
+  const Bodies bodies = connectedBodies(tri, he.twin);
+  const int nb = bodies.count;
 
   // 6. Per-body volume, bounding box and counts; flip inward bodies.
-  struct Acc {
-    double v6 = 0;
-    int triangles = 0, vertices = 0;
-    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
-    Vec3 hi = Vec3::Constant(-std::numeric_limits<double>::infinity());
-  };
-  std::vector<Acc> acc(nb);
-  const Vec3 centre = [&] {
-    Vec3 lo = pos[0], hi = pos[0];
-    for (const Vec3& p : pos) {
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
-    }
-    return Vec3(0.5 * (lo + hi));
-  }();
-  for (int t = 0; t < nt; ++t) {
-    Acc& a = acc[bodyOf[t]];
-    a.v6 += tetVolume6(pos[tri[t][0]] - centre, pos[tri[t][1]] - centre, pos[tri[t][2]] - centre);
-    ++a.triangles;
-  }
-  {
-    std::vector<int> vbody(pos.size(), -1);
-    for (int t = 0; t < nt; ++t)
-      for (int v : tri[t]) {
-        Acc& a = acc[bodyOf[t]];
-        if (vbody[v] < 0) {
-          vbody[v] = bodyOf[t];
-          ++a.vertices;
-        }
-        a.lo = a.lo.cwiseMin(pos[v]);
-        a.hi = a.hi.cwiseMax(pos[v]);
-      }
-  }
-  std::vector<char> flip(nb, 0);
-  for (int b = 0; b < nb; ++b)
-    if (acc[b].v6 < 0) {
-      flip[b] = 1;
-      ++result.flipped_bodies;
-    }
+  const std::vector<BodyMeasure> acc = measureBodies(tri, pos, bodies);
+  for (int b = 0; b < nb; ++b) result.flipped_bodies += acc[b].v6 < 0;
 
   // 7. Largest volume first; ties keep the file's order.
-  std::vector<int> order(nb);
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int a, int b) { return std::abs(acc[a].v6) > std::abs(acc[b].v6); });
+  const std::vector<int> order = bodiesByVolume(acc);
   result.bodies.reserve(nb);
-  for (int b : order) {
-    BodyInfo info;
-    info.triangles = acc[b].triangles;
-    info.vertices = acc[b].vertices;
-    info.volume = std::abs(acc[b].v6) / 6.0;
-    info.bbox_min = acc[b].lo;
-    info.bbox_max = acc[b].hi;
-    result.bodies.push_back(info);
-  }
+  for (int b : order) result.bodies.push_back(acc[b].info());
   if (options.body >= nb || options.body < -1)
     throw Error(source, "body " + std::to_string(options.body) + " requested, but the file has " +
                             std::to_string(nb) + (nb == 1 ? " closed body" : " closed bodies") +
@@ -468,24 +251,8 @@ LoadedMesh prepareMesh(const TriangleMesh& raw, const std::string& source,
     throw Error(source, "body " + std::to_string(result.body) + " encloses no volume");
 
   // 8. Extract the chosen body, vertex ids by first occurrence in its triangles.
-  std::vector<int> newId(pos.size(), -1);
-  TriangleMesh& m = result.mesh;
-  m.triangles.reserve(info.triangles);
-  m.positions.reserve(info.vertices);
-  for (int t = 0; t < nt; ++t) {
-    if (bodyOf[t] != chosen) continue;
-    std::array<int, 3> out{};
-    for (int k = 0; k < 3; ++k) {
-      int& id = newId[tri[t][k]];
-      if (id < 0) {
-        id = static_cast<int>(m.positions.size());
-        m.positions.push_back(pos[tri[t][k]]);
-      }
-      out[k] = id;
-    }
-    if (flip[chosen]) std::swap(out[1], out[2]);
-    m.triangles.push_back(out);
-  }
+  extractBody(tri, pos, bodies, chosen, acc[chosen].v6 < 0, result.mesh);
+  const TriangleMesh& m = result.mesh;
   // The dual model assumes a simple polyhedron; crossings within the contact tolerance (never
   // below the input's rounding, core/precision.h) are contact.
   result.self_intersection_checked = requireNoSelfIntersection(
