@@ -24,9 +24,9 @@ struct PairWork {
 
 PlanResult plan(const DualModel& m, const GripperParams& gripper, const PlannerOptions& opt,
                 const PlanProgress& progress, const std::atomic<bool>* cancel) {
-  if (opt.rolls < 1) throw Error("the roll count must be at least 1 (got " + std::to_string(opt.rolls) + ")");
+  if (opt.rolls < 1) throw Error("the number of rolls per grasp point must be at least 1 (got " + std::to_string(opt.rolls) + ")");
   if (opt.points_per_pair < 1)
-    throw Error("the grasp point count per pair must be at least 1 (got " + std::to_string(opt.points_per_pair) + ")");
+    throw Error("the number of grasp points per pair must be at least 1 (got " + std::to_string(opt.points_per_pair) + ")");
   validateGripper(gripper, "gripper");
   PlanResult res;
   // ---- Criterion 1 and the FPO sets in priority order (§7.1.2, (7.1.10)).

@@ -146,7 +146,9 @@ TEST(DualModelSteps, BoundaryLoopsAndModelVertices) {
   int holed = 0;
   for (int f = 0; f < h.faces.size(); ++f) {
     holed += h.loops[f].size() == 2;
-    if (h.loops[f].size() == 2) EXPECT_NEAR(std::abs(h.faces.plane[f].normal.z()), 1.0, 1e-12);
+    if (h.loops[f].size() == 2) {
+      EXPECT_NEAR(std::abs(h.faces.plane[f].normal.z()), 1.0, 1e-12);
+    }
   }
   EXPECT_EQ(holed, 2);
   EXPECT_EQ(h.vertices.count, 16);
@@ -220,8 +222,9 @@ TEST(DualModelSteps, OriginCentroidConvexityAndClearance) {
 }
 
 // The hull (§5.6): the cube's from its own faces (one facet per face, area 4); Fig. 1's from
-// qhull with the faces assigned by the dual predicate: B and C share the facet z = 20, E, F, G
-// lie inside, and the notch's mouth is the one constructed facet (Def. 5.6.1).
+// qhull with the faces assigned by the dual predicate: B and C share the facet z = 20 (the
+// notch's mouth lies in it too), E, F, G lie inside; the L-block's hull bridges its inner corner
+// with the one constructed facet (Def. 5.6.1), in no face's plane.
 TEST(DualModelSteps, HullFacetsHoldTheirFaces) {
   const Steps c = run(cube());
   std::vector<HullFacet> ch = hullOfConvexFaces(c.mesh, c.faces);
@@ -252,10 +255,23 @@ TEST(DualModelSteps, HullFacetsHoldTheirFaces) {
       EXPECT_GE(h.face, 0);
     }
   }
-  EXPECT_EQ(constructed, 1);
+  EXPECT_EQ(constructed, 0);  // the notch's mouth lies in the plane of B and C
   EXPECT_EQ(on_hull.size(), 7u);  // A, B, C, D, H, I, J
   for (double x : {-10.0, 10.0}) EXPECT_EQ(on_hull.count(faceWithPlane(g.faces, Vec3(x > 0 ? -1 : 1, 0, 0), -10)), 0u);
   EXPECT_EQ(on_hull.count(faceWithPlane(g.faces, Vec3(0, 0, 1), -10)), 0u);  // the floor F
+
+  const Steps l = run(loadMesh(std::string(DUALGRASP_SOURCE_DIR) + "/assets/l-block.obj").mesh);
+  const Vec3 lc = volumeCentroid(l.mesh, nullptr);
+  std::vector<HullFacet> lh = convexHull(l.mesh.positions);
+  assignHullFaces(lh, l.mesh, l.faces, lc, Tolerances{}, l.diagonal, false);
+  int lconstructed = 0;
+  for (const HullFacet& h : lh)
+    if (h.face < 0) {
+      ++lconstructed;
+      EXPECT_TRUE(h.faces.empty());
+      for (const PlaneFit& p : l.faces.plane) EXPECT_LT(p.normal.dot(h.normal), 1 - 1e-6);
+    }
+  EXPECT_EQ(lconstructed, 1);
 }
 
 // Step 5 (§3.2): the cube rests on its −y facet (every facet equally low: the file's own down);
@@ -377,6 +393,8 @@ TEST(DualModelSteps, HullInTheModelFrameAndOnHullFlags) {
   for (const Face& f : g.faces) off += !f.on_hull;
   EXPECT_EQ(off, 3);
   for (const Face& f : g.faces)
-    if (!f.on_hull) EXPECT_EQ(f.sign, -1) << f.name;  // E, F, G: the centroid is in the notch
+    if (!f.on_hull) {
+      EXPECT_EQ(f.sign, -1) << f.name;  // E, F, G: the centroid is in the notch
+    }
   EXPECT_NEAR((g.table_dual - Vec3(0, -0.2, 0)).norm(), 0, 1e-12);
 }

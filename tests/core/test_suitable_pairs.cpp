@@ -50,7 +50,7 @@ void expectSameAsEveryPair(const DualModel& m, const GripperParams& g) {
   EXPECT_EQ(fpo.ch, ch);
   EXPECT_EQ(fpo.d, d);
   EXPECT_EQ(fpo.s, s);
-  EXPECT_EQ(fpo.rejected[Reason::not_parallel], rejected[Reason::not_parallel]);
+  EXPECT_EQ(fpo.rejected.at(Reason::not_parallel), rejected[Reason::not_parallel]);
   for (const auto& [r, k] : rejected) EXPECT_EQ(fpo.rejected.at(r), k) << int(r);
   std::vector<std::pair<int, int>> got;
   for (const SuitablePair& p : fpo.pairs) got.push_back({p.fi, p.fj});
@@ -61,7 +61,9 @@ void expectSameAsEveryPair(const DualModel& m, const GripperParams& g) {
   for (size_t k = 1; k < fpo.pairs.size(); ++k) {
     const SuitablePair &p = fpo.pairs[k - 1], &q = fpo.pairs[k];
     EXPECT_LE(int(p.set), int(q.set));
-    if (p.set == q.set) EXPECT_LE(p.rank_key, q.rank_key + tie);
+    if (p.set == q.set) {
+      EXPECT_LE(p.rank_key, q.rank_key + tie);
+    }
   }
 }
 
