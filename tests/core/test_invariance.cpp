@@ -335,8 +335,12 @@ TEST(Invariance, Float32FilesKeepTheStructureOrSayTheyAreTooCoarse) {
       }
     }
   }
-  EXPECT_GT(same, 0);
   std::cout << same << " float32 variants kept the structure, " << coarse << " were too coarse\n";
+  // Only corpus parts are fine enough in float32 this far out to count (the assets' variants
+  // were checked above as near the limit).
+  if (same == 0 && !corpusPresent())
+    GTEST_SKIP() << "corpus not found at " << kCorpus << ": no fine float32 variant to count";
+  EXPECT_GT(same, 0);
 }
 
 // A rotation about the file's origin alone changes no face: the coplanar merge decides on
