@@ -58,16 +58,17 @@ HighlightScenes buildHighlightScenes(const DualModel& m, const Overlay& base, co
     h.any = true;
     if (has(base.fail_edges, e)) continue;  // drawn as a failure, which wins
     addHighlightEdge(h.real, m, e);
-    const Edge& edge = m.edges[size_t(e)];
-    if (o.dual_edges)
-      addHighlightDualEdge(h.dual, show(m.faces.at(size_t(edge.faces[0])).dual), show(m.faces.at(size_t(edge.faces[1])).dual), e);
+    if (o.dual_edges) {
+      const std::array<Vec3, 2> dual = m.dualEdge(e);  // the model's dual edge (§3.1.2)
+      addHighlightDualEdge(h.dual, show(dual[0]), show(dual[1]), e);
+    }
   }
   for (int v : vertices) {
     if (v < 0 || v >= int(m.vertices.size())) continue;
     h.any = true;
     addHighlightVertex(h.real, m, v);
     std::vector<Vec3> poly;
-    for (int f : m.vertices[size_t(v)].faces) poly.push_back(show(m.faces.at(size_t(f)).dual));
+    for (const Vec3& d : m.dualFace(v)) poly.push_back(show(d));  // the model's dual face (§3.1.2)
     addHighlightDualFace(h.dual, poly, v);
   }
   return h;

@@ -16,6 +16,7 @@
 #include <set>
 #include <sstream>
 
+#include "temp_dir.h"
 #include "core/dual_model.h"
 #include "core/error.h"
 #include "core/planner.h"
@@ -24,27 +25,13 @@
 using namespace dg;
 namespace fs = std::filesystem;
 
+using dg::test::TempDir;
+
 namespace {
 
 const fs::path kCorpus = DUALGRASP_CORPUS_DIR;
 const fs::path kAssets = fs::path(DUALGRASP_SOURCE_DIR) / "assets";
 
-class TempDir {
-public:
-  TempDir() {
-    std::random_device rd;
-    path_ = fs::temp_directory_path() / ("dg_test_invariance_" + std::to_string(rd()));
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  fs::path file(const std::string& name) const { return path_ / name; }
-
-private:
-  fs::path path_;
-};
 
 // x' = s R x + t.
 struct Motion {
@@ -348,8 +335,12 @@ TEST(Invariance, Float32FilesKeepTheStructureOrSayTheyAreTooCoarse) {
       }
     }
   }
-  EXPECT_GT(same, 0);
   std::cout << same << " float32 variants kept the structure, " << coarse << " were too coarse\n";
+  // Only corpus parts are fine enough in float32 this far out to count (the assets' variants
+  // were checked above as near the limit).
+  if (same == 0 && !corpusPresent())
+    GTEST_SKIP() << "corpus not found at " << kCorpus << ": no fine float32 variant to count";
+  EXPECT_GT(same, 0);
 }
 
 // A rotation about the file's origin alone changes no face: the coplanar merge decides on
