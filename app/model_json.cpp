@@ -223,9 +223,6 @@ std::string modelSummary(const DualModel& m) {
     << constructed << " constructed facets"
     << (m.hull_from_faces ? " (the object's own faces: it is convex)" : "") << "\n";
   o << "  object:    " << (m.convex ? "convex" : "not convex") << ", volume " << m.volume << "\n";
-  if (!m.self_intersection_checked)
-    o << "  checks:    self-intersection only partly checked (fans of long triangles from one vertex overlap "
-         "pairwise beyond the test's budget)\n";
   {
     const double d = m.diagonal > 0 ? m.diagonal : 1.0;
     const Tolerances& t = m.tolerances;

@@ -212,7 +212,6 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
   model.body = loaded.body;
   model.body_info = loaded.bodies;
   model.degenerate_triangles = loaded.degenerate_triangles;
-  model.self_intersection_checked = loaded.self_intersection_checked;
   model.precision = file_mesh.precision;
   model.bbox_min = model.bbox_max = file_mesh.positions.empty() ? Vec3::Zero() : file_mesh.positions[0];
   for (const Vec3& p : file_mesh.positions) {
@@ -532,7 +531,7 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
       char buf[200];
       std::snprintf(buf, sizeof buf, "a face plane passes within %.3g file units of the chosen origin (needs %.3g)",
                     c, clearance);
-      throw Error(loaded.source, buf);
+      throw Error(loaded.source, buf + roundingHint(options.tolerances, tol, model.precision));
     }
   } else if (minPlaneClearance(plane, centroid) < clearance) {
     // Search outward on a fixed set of directions for the nearest point that keeps every plane
@@ -553,15 +552,10 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
         }
       }
     if (!found) {
-      if (tol.plane_clearance > options.tolerances.plane_clearance) {
-        char buf[300];
-        std::snprintf(buf, sizeof buf,
-                      "too coarse for the part's size: no origin near the centroid keeps every face plane "
-                      "clear by %.2g, the distance its %s coordinates resolve (%.2g)",
-                      clearance, model.precision.encoding.c_str(), model.precision.quantization);
-        throw Error(loaded.source, buf);
-      }
-      throw Error(loaded.source, "no origin near the centroid keeps every face plane clear");
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "no origin near the centroid keeps every face plane clear by %.3g file units",
+                    clearance);
+      throw Error(loaded.source, buf + roundingHint(options.tolerances, tol, model.precision));
     }
   }
   model.frame.centroid_in_file = centroid;
@@ -630,15 +624,9 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
       for (int f : hull_file[i].faces)
         if (f == options.rest_face) rest = int(i);
     if (rest < 0) {
-      std::string hint;
-      if (tolerancesRaised(options.tolerances, tol)) {
-        char buf[200];
-        std::snprintf(buf, sizeof buf, " (its %s coordinates resolve only %.2g here: the file may be too coarse "
-                      "for the part's size)", model.precision.encoding.c_str(), model.precision.quantization);
-        hint = buf;
-      }
       throw Error(loaded.source, "face " + std::to_string(options.rest_face) +
-                                     " is not on the convex hull, so the object cannot rest on it" + hint);
+                                     " is not on the convex hull, so the object cannot rest on it" +
+                                     roundingHint(options.tolerances, tol, model.precision));
     }
   } else {
     double best = std::numeric_limits<double>::infinity();

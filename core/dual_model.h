@@ -105,7 +105,6 @@ struct DualModel {
   bool hull_from_faces = false;  // the body is convex, so the hull's facets are its own planes
                                  // (no qhull run)
   int degenerate_triangles = 0;
-  bool self_intersection_checked = true;  // LoadedMesh::self_intersection_checked
   int dropped_boundary_points = 0;  // boundary points on only two planes (not model vertices)
   double volume = 0;
 

@@ -549,8 +549,8 @@ LoadedMesh prepareMesh(const TriangleMesh& raw, const std::string& source,
   }
   // The dual model assumes a simple polyhedron; crossings within the contact tolerance (never
   // below the input's rounding, core/precision.h) are contact.
-  result.self_intersection_checked = requireNoSelfIntersection(
-      m, source, effectiveTolerances(Tolerances{.weld = options.weld}, diag, raw.precision).on_plane * diag);
+  const Tolerances asked{.weld = options.weld}, used = effectiveTolerances(asked, diag, raw.precision);
+  requireNoSelfIntersection(m, source, used.on_plane * diag, roundingHint(asked, used, raw.precision));
   return result;
 }
 

@@ -40,9 +40,6 @@ struct LoadedMesh {
   int raw_vertices = 0;          // vertex count before welding
   int flipped_bodies = 0;        // bodies whose orientation was inverted (inward in the file)
   int split_vertices = 0;        // pinched vertices (several triangle fans) split, one per fan
-  // False when the exact self-intersection search stopped at its budget (fans of long
-  // triangles from one vertex, core/self_intersection.h): the body was not fully checked.
-  bool self_intersection_checked = true;
 };
 
 // Reads a file into one triangle soup, positions in file units, with the file's precision:

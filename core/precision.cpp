@@ -112,6 +112,14 @@ bool tolerancesRaised(const Tolerances& a, const Tolerances& b) {
          a.on_plane != b.on_plane;
 }
 
+std::string roundingHint(const Tolerances& requested, const Tolerances& effective, const InputPrecision& precision) {
+  if (!tolerancesRaised(requested, effective)) return {};
+  char buf[200];
+  std::snprintf(buf, sizeof buf, " (its %s coordinates resolve only %.2g here: the file may be too coarse for the part's size)",
+                precision.encoding.c_str(), precision.quantization);
+  return buf;
+}
+
 std::string precisionNote(const Tolerances& requested, const Tolerances& effective, const InputPrecision& precision,
                           double diagonal, const Vec3& bbox_centre) {
   if (!(diagonal > 0) || !(precision.quantization > requested.coplanar_offset * diagonal)) return {};

@@ -79,6 +79,13 @@ void checkResolvable(const InputPrecision& precision, double diagonal, const std
 // True when at least one length tolerance had to be raised.
 bool tolerancesRaised(const Tolerances& requested, const Tolerances& effective);
 
+// The clause that ends every error the input's rounding can cause (a rest face off the hull, a
+// self-intersection, an origin too near a face plane): " (its float32 coordinates resolve only
+// 6.1e-05 here: the file may be too coarse for the part's size)" when the input's precision
+// raised a length tolerance above `requested` (so the rounding, not the part, may be at fault),
+// else empty. `precision.quantization` is in file units.
+std::string roundingHint(const Tolerances& requested, const Tolerances& effective, const InputPrecision& precision);
+
 // One line for a user when the input's quantization exceeds the requested coplanar offset
 // (empty otherwise): how far the part sits from its file origin in diagonals and the precision
 // results have, e.g.

@@ -1,12 +1,13 @@
 #include "core/self_intersection.h"
 
-#include <atomic>
-
 #include <algorithm>
+#include <atomic>
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdint>
 #include <cstring>
+#include <thread>
 #include <limits>
 #include <tuple>
 #include <vector>
@@ -184,28 +185,82 @@ bool segmentTriangle(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b,
 struct Box {
   Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
   Vec3 hi = Vec3::Constant(-std::numeric_limits<double>::infinity());
+  void add(const Vec3& p) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
   void add(const Box& b) {
     lo = lo.cwiseMin(b.lo);
     hi = hi.cwiseMax(b.hi);
+  }
+  void widen(double d) {
+    lo.array() -= d;
+    hi.array() += d;
   }
   bool overlaps(const Box& b) const {
     return lo.x() <= b.hi.x() && b.lo.x() <= hi.x() && lo.y() <= b.hi.y() && b.lo.y() <= hi.y() &&
            lo.z() <= b.hi.z() && b.lo.z() <= hi.z();
   }
+  double size() const { return (hi - lo).sum(); }
 };
+
+// Closed triangle abc against a box widened by `slack`, by separating axes (the box's three,
+// the triangle's normal, the nine edge × axis crosses). A filter before the exact test: the
+// slack, far above the rounding of these products, keeps it from separating what touches.
+bool triangleMeetsBox(const Vec3& a, const Vec3& b, const Vec3& c, const Box& box, double slack) {
+  const Vec3 centre = 0.5 * (box.lo + box.hi), h = 0.5 * (box.hi - box.lo) + Vec3::Constant(slack);
+  const Vec3 v0 = a - centre, v1 = b - centre, v2 = c - centre;
+  auto separates = [&](const Vec3& axis) {
+    const double p0 = axis.dot(v0), p1 = axis.dot(v1), p2 = axis.dot(v2);
+    const double r = h.dot(axis.cwiseAbs());
+    return std::min({p0, p1, p2}) > r || std::max({p0, p1, p2}) < -r;
+  };
+  const Vec3 e0 = v1 - v0, e1 = v2 - v1, e2 = v0 - v2;
+  if (separates(e0.cross(e1))) return false;
+  for (const Vec3& e : {e0, e1, e2})
+    if (separates(Vec3(0, -e.z(), e.y())) || separates(Vec3(e.z(), 0, -e.x())) || separates(Vec3(-e.y(), e.x(), 0)))
+      return false;
+  return true;
+}
 
 struct Node {
   Box box;
   int left = -1, right = -1;  // children, or −1 for a leaf
   int begin = 0, end = 0;     // leaf: range in the triangle order
+  int common = -1;            // a vertex (canonical id) of every triangle below, or −1
+  int first = 0;              // the lowest triangle id below
+  bool leaf() const { return left < 0; }
 };
 
 constexpr int kLeaf = 4;
+constexpr unsigned kAllSlots = (1u << kLeaf) - 1;
 
+// A node pair of the hierarchy still to search; `mask`: the slots of a (when a leaf) whose
+// triangles may still meet something below b.
+struct Task {
+  int a, b;
+  unsigned mask;
+};
+
+// The smallest intersecting pair one thread found, as the key (a << 32 | b).
+struct Found {
+  std::uint64_t key = ~std::uint64_t(0);
+  SelfIntersection hit;
+};
+
+// Every pair of triangles is searched by exactly one of two passes, by what the pair shares
+// (vertices by position):
+//   - a vertex or more: the star pass, around each vertex v of the pair (the lowest shared one
+//     when they share an edge). Triangles through v meet away from v only where their central
+//     projections from v — arcs on the unit sphere about v — meet, so a sweep over the arcs'
+//     boxes finds the candidates; a fan of n long triangles from v has n short arcs;
+//   - nothing: a hierarchy of triangle boxes searched in node pairs, skipping node pairs whose
+//     triangles all pass through one common vertex (fans again) and, below a leaf, the nodes
+//     that the leaf's triangles themselves (not only their boxes) miss.
+// Both are exhaustive; the exact test decides every candidate.
 class Finder {
 public:
-  Finder(const TriangleMesh& m, double tolerance)
-      : m_(m), tolerance_(tolerance), budget_(50 * (long long)m.triangles.size() + 1'000'000) {
+  Finder(const TriangleMesh& m, double tolerance) : m_(m), tolerance_(tolerance) {
     const int nt = int(m.triangles.size());
     // Vertices at the same position are one vertex for the sharing rules: sort by position,
     // each run of equal positions maps to its first vertex.
@@ -221,121 +276,355 @@ public:
       canon_[size_t(byPos[i])] = i > 0 && m.positions[size_t(byPos[i])] == m.positions[size_t(byPos[i - 1])]
                                      ? canon_[size_t(byPos[i - 1])]
                                      : byPos[i];
+    double max_abs = 0;
+    for (const Vec3& p : m.positions) max_abs = std::max(max_abs, p.cwiseAbs().maxCoeff());
+    slack_ = 1e-12 * max_abs;  // rounding of the box filter's products is below 1e-15 of this
+    corners_.resize(size_t(nt));
     boxes_.resize(size_t(nt));
     order_.resize(size_t(nt));
+    loose_.resize(size_t(nt));
     for (int t = 0; t < nt; ++t) {
-      order_[size_t(t)] = t;
-      for (int v : m.triangles[size_t(t)]) {
-        boxes_[size_t(t)].lo = boxes_[size_t(t)].lo.cwiseMin(m.positions[size_t(v)]);
-        boxes_[size_t(t)].hi = boxes_[size_t(t)].hi.cwiseMax(m.positions[size_t(v)]);
+      const auto& T = m.triangles[size_t(t)];
+      for (int k = 0; k < 3; ++k) {
+        const int v = T[size_t(k)];
+        corners_[size_t(t)][size_t(k)] = canon_[size_t(v)];
+        boxes_[size_t(t)].add(m.positions[size_t(v)]);
       }
+      // A triangle is a loose fit of its box when it covers little of the box's largest face (a
+      // long, thin triangle across the box's diagonal, as in a fan): then the triangle itself,
+      // not its box, is tested against other boxes.
+      Vec3 ext = boxes_[size_t(t)].hi - boxes_[size_t(t)].lo;
+      std::sort(ext.data(), ext.data() + 3);
+      const double twice_area =
+          (m.positions[size_t(T[1])] - m.positions[size_t(T[0])]).cross(m.positions[size_t(T[2])] - m.positions[size_t(T[0])]).norm();
+      loose_[size_t(t)] = !(twice_area >= 0.25 * ext[1] * ext[2]);
     }
-    nodes_.reserve(size_t(2 * nt / kLeaf + 2));
-    if (nt > 0) build(0, nt);
   }
 
   std::optional<SelfIntersection> run() {
-    if (nodes_.empty()) return std::nullopt;
-    // Split the self-test of the root into independent node pairs, then run them in parallel.
-    std::vector<std::pair<int, int>> tasks{{0, 0}}, next;
-    for (int round = 0; round < 6; ++round) {
-      next.clear();
-      for (const auto& [a, b] : tasks) expand(a, b, next, true);
-      tasks.swap(next);
-    }
-    std::vector<SelfIntersection> found(tasks.size());
-    parallelChunks(tasks.size(), 1, [&](size_t begin, size_t end) {
-      std::vector<std::pair<int, int>> stack;
-      for (size_t i = begin; i < end; ++i) {
-        stack.assign(1, tasks[i]);
-        while (!stack.empty() && !aborted_.load(std::memory_order_relaxed)) {
-          const auto [a, b] = stack.back();
-          stack.pop_back();
-          if (!expand(a, b, stack, false)) leafPairs(a, b, found[i]);
-        }
+    if (corners_.empty()) return std::nullopt;
+    const size_t threads = std::max(1u, std::thread::hardware_concurrency());
+    std::vector<Found> found(threads);
+    // The hierarchy is built beside the star pass.
+    if (corners_.size() < 20000) {
+      buildHierarchy();
+      searchStars(found);
+    } else {
+      std::thread builder([this] { buildHierarchy(); });
+      try {
+        searchStars(found);
+      } catch (...) {
+        builder.join();
+        throw;
       }
-    });
-    std::optional<SelfIntersection> best;
-    for (const SelfIntersection& s : found)
-      if (s.triangle_a >= 0 && (!best || std::pair(s.triangle_a, s.triangle_b) < std::pair(best->triangle_a, best->triangle_b)))
-        best = s;
-    return best;
+      builder.join();
+    }
+    searchHierarchy(found);
+    const Found* best = nullptr;
+    for (const Found& f : found)
+      if (f.hit.triangle_a >= 0 && (!best || f.key < best->key)) best = &f;
+    if (!best) return std::nullopt;
+    return best->hit;
   }
 
 private:
-  int build(int begin, int end) {
+  bool has(int t, int v) const {
+    const auto& c = corners_[size_t(t)];
+    return c[0] == v || c[1] == v || c[2] == v;
+  }
+  int sharedCount(int s, int t) const {
+    int n = 0;
+    const auto& c = corners_[size_t(s)];
+    for (int k = 0; k < 3; ++k)
+      if ((k == 0 || c[k] != c[0]) && (k < 2 || c[2] != c[1]) && has(t, c[k])) ++n;
+    return n;
+  }
+  bool sharesAny(int s, int t) const {
+    const auto& c = corners_[size_t(s)];
+    return has(t, c[0]) || has(t, c[1]) || has(t, c[2]);
+  }
+  bool meetsBox(int t, const Box& b) const {
+    const auto& T = m_.triangles[size_t(t)];
+    const auto& P = m_.positions;
+    return triangleMeetsBox(P[size_t(T[0])], P[size_t(T[1])], P[size_t(T[2])], b, slack_);
+  }
+
+  // The exact decision on one candidate pair; keeps the smallest intersecting pair.
+  void consider(int s, int t, Found& f) {
+    if (s > t) std::swap(s, t);
+    const std::uint64_t key = (std::uint64_t(s) << 32) | std::uint32_t(t);
+    std::uint64_t best = best_.load(std::memory_order_relaxed);
+    if (key >= best) return;
+    Vec3 at;
+    if (!intersects(s, t, &at) || !deeperThanTolerance(s, t)) return;
+    if (key < f.key) f = Found{key, SelfIntersection{s, t, at}};
+    while (key < best && !best_.compare_exchange_weak(best, key, std::memory_order_relaxed)) {
+    }
+  }
+
+  // Runs work(thread, item) for items [0, n) on every hardware thread, items handed out in
+  // blocks from a shared counter (the work per item varies widely).
+  template <class Work>
+  void parallelItems(size_t n, size_t block, size_t threads, Work work) {
+    std::atomic<size_t> next{0};
+    parallelChunks(n >= 2 * block ? threads : 1, 1, [&](size_t first_thread, size_t end_thread) {
+      for (size_t th = first_thread; th < end_thread; ++th)
+        for (size_t b = next.fetch_add(block); b < n; b = next.fetch_add(block))
+          for (size_t i = b; i < std::min(n, b + block); ++i) work(th, i);
+    });
+  }
+
+  // ---- pairs that share a vertex ----
+
+  // The central projection from vertex v of triangle t onto the unit sphere about v (an arc
+  // between the directions to its other corners), boxed: the arc strays from its chord by at
+  // most 1 − cos(θ/2) = 1 − √(1 − c²/4) for a chord of length c.
+  Box arcBox(int t, int v) const {
+    const auto& P = m_.positions;
+    const Vec3& o = P[size_t(v)];
+    Vec3 d[2];
+    int n = 0;  // distinct other corners; −1: one coincides with v in direction (none)
+    const auto& c = corners_[size_t(t)];
+    for (int k = 0; k < 3 && n >= 0; ++k) {
+      if (c[k] == v || (k > 0 && c[k] == c[0]) || (k > 1 && c[k] == c[1])) continue;
+      const Vec3 e = P[size_t(c[k])] - o;
+      const double len = e.norm();
+      if (!(len > 0) || !std::isfinite(len) || n == 2) {
+        n = -1;
+        break;
+      }
+      d[n++] = e / len;
+    }
+    Box b;
+    if (n <= 0) {
+      b.lo = Vec3::Constant(-2);
+      b.hi = Vec3::Constant(2);
+      return b;
+    }
+    b.add(d[0]);
+    double sag = 0;
+    if (n == 2) {
+      b.add(d[1]);
+      const double c2 = (d[0] - d[1]).squaredNorm();
+      sag = 1 - std::sqrt(std::max(0.0, 1 - c2 / 4));
+    }
+    b.widen(sag + 1e-9);
+    return b;
+  }
+
+  void searchStars(std::vector<Found>& found) {
+    const size_t nv = m_.positions.size(), nt = corners_.size();
+    std::vector<int> start(nv + 1, 0), star;
+    auto distinct = [&](const std::array<int, 3>& c, int k) { return (k == 0 || c[k] != c[0]) && (k < 2 || c[2] != c[1]); };
+    for (size_t t = 0; t < nt; ++t)
+      for (int k = 0; k < 3; ++k)
+        if (distinct(corners_[t], k)) ++start[size_t(corners_[t][size_t(k)]) + 1];
+    for (size_t v = 0; v < nv; ++v) start[v + 1] += start[v];
+    star.resize(size_t(start[nv]));
+    {
+      std::vector<int> fill(start.begin(), start.end() - 1);
+      for (size_t t = 0; t < nt; ++t)
+        for (int k = 0; k < 3; ++k)
+          if (distinct(corners_[t], k)) star[size_t(fill[size_t(corners_[t][size_t(k)])]++)] = int(t);
+    }
+    struct Scratch {
+      std::vector<std::pair<int, int>> by_other;
+      std::vector<Box> arcs;
+      std::vector<int> order;
+    };
+    std::vector<Scratch> scratch(found.size());
+    parallelItems(nv, 4096, found.size(), [&](size_t th, size_t v) {
+      const int* S = star.data() + start[v];
+      const int k = start[v + 1] - start[v];
+      if (k < 2) return;
+      Scratch& sc = scratch[th];
+      Found& f = found[th];
+      // Pairs sharing the edge (v, w), w > v: grouped by w.
+      sc.by_other.clear();
+      for (int i = 0; i < k; ++i)
+        for (int j = 0; j < 3; ++j) {
+          const int w = corners_[size_t(S[i])][size_t(j)];
+          if (w > int(v) && distinct(corners_[size_t(S[i])], j)) sc.by_other.emplace_back(w, S[i]);
+        }
+      std::sort(sc.by_other.begin(), sc.by_other.end());
+      for (size_t i = 0; i < sc.by_other.size();) {
+        size_t j = i + 1;
+        while (j < sc.by_other.size() && sc.by_other[j].first == sc.by_other[i].first) ++j;
+        for (size_t a = i; a < j; ++a)
+          for (size_t b = a + 1; b < j; ++b) consider(sc.by_other[a].second, sc.by_other[b].second, f);
+        i = j;
+      }
+      // Pairs sharing v alone: their arcs' boxes must overlap.
+      sc.arcs.resize(size_t(k));
+      for (int i = 0; i < k; ++i) sc.arcs[size_t(i)] = arcBox(S[i], int(v));
+      auto pair = [&](int i, int j) {
+        if (sc.arcs[size_t(i)].overlaps(sc.arcs[size_t(j)]) && sharedCount(S[i], S[j]) == 1) consider(S[i], S[j], f);
+      };
+      if (k <= 16) {
+        for (int i = 0; i < k; ++i)
+          for (int j = i + 1; j < k; ++j) pair(i, j);
+        return;
+      }
+      // Sweep along the axis where the arcs spread most.
+      Box centres;
+      for (const Box& b : sc.arcs) centres.add(0.5 * (b.lo + b.hi));
+      int axis = 0;
+      (centres.hi - centres.lo).maxCoeff(&axis);
+      sc.order.resize(size_t(k));
+      for (int i = 0; i < k; ++i) sc.order[size_t(i)] = i;
+      std::sort(sc.order.begin(), sc.order.end(),
+                [&](int a, int b) { return sc.arcs[size_t(a)].lo[axis] < sc.arcs[size_t(b)].lo[axis]; });
+      for (int i = 0; i < k; ++i) {
+        const double hi = sc.arcs[size_t(sc.order[size_t(i)])].hi[axis];
+        for (int j = i + 1; j < k && sc.arcs[size_t(sc.order[size_t(j)])].lo[axis] <= hi; ++j)
+          pair(sc.order[size_t(i)], sc.order[size_t(j)]);
+      }
+    });
+  }
+
+  // ---- pairs that share nothing ----
+
+  // Median split of the box centres along their widest spread; node boxes bottom-up.
+  struct Item {
+    Vec3 centre2;  // lo + hi of the triangle's box
+    int t;
+  };
+  int build(std::vector<Item>& items, int begin, int end) {
     const int id = int(nodes_.size());
     nodes_.emplace_back();
-    Box box, centres;
-    for (int i = begin; i < end; ++i) {
-      const Box& b = boxes_[size_t(order_[size_t(i)])];
-      box.add(b);
-      const Vec3 c = 0.5 * (b.lo + b.hi);
-      centres.add(Box{c, c});
-    }
-    nodes_[size_t(id)].box = box;
     if (end - begin <= kLeaf) {
-      nodes_[size_t(id)].begin = begin;
-      nodes_[size_t(id)].end = end;
+      Node& n = nodes_[size_t(id)];
+      n.begin = begin;
+      n.end = end;
+      n.first = items[size_t(begin)].t;
+      for (int i = begin; i < end; ++i) {
+        order_[size_t(i)] = items[size_t(i)].t;
+        n.box.add(boxes_[size_t(order_[size_t(i)])]);
+        n.first = std::min(n.first, order_[size_t(i)]);
+      }
+      for (int v : corners_[size_t(order_[size_t(begin)])]) {
+        bool all = true;
+        for (int i = begin + 1; i < end && all; ++i) all = has(order_[size_t(i)], v);
+        if (all) {
+          n.common = v;
+          break;
+        }
+      }
       return id;
     }
-    const Vec3 ext = centres.hi - centres.lo;
-    const int axis = ext.x() >= ext.y() && ext.x() >= ext.z() ? 0 : ext.y() >= ext.z() ? 1 : 2;
+    Box centres;
+    for (int i = begin; i < end; ++i) centres.add(items[size_t(i)].centre2);
+    int axis = 0;
+    (centres.hi - centres.lo).maxCoeff(&axis);
     const int mid = begin + (end - begin) / 2;
-    std::nth_element(order_.begin() + begin, order_.begin() + mid, order_.begin() + end, [&](int s, int t) {
-      const double cs = boxes_[size_t(s)].lo[axis] + boxes_[size_t(s)].hi[axis];
-      const double ct = boxes_[size_t(t)].lo[axis] + boxes_[size_t(t)].hi[axis];
-      return cs < ct || (cs == ct && s < t);
+    std::nth_element(items.begin() + begin, items.begin() + mid, items.begin() + end, [axis](const Item& s, const Item& t) {
+      return s.centre2[axis] < t.centre2[axis] || (s.centre2[axis] == t.centre2[axis] && s.t < t.t);
     });
-    const int l = build(begin, mid);
-    const int r = build(mid, end);
-    nodes_[size_t(id)].left = l;
-    nodes_[size_t(id)].right = r;
+    const int l = build(items, begin, mid);
+    const int r = build(items, mid, end);
+    Node& n = nodes_[size_t(id)];
+    n.left = l;
+    n.right = r;
+    n.box = nodes_[size_t(l)].box;
+    n.box.add(nodes_[size_t(r)].box);
+    n.common = nodes_[size_t(l)].common == nodes_[size_t(r)].common ? nodes_[size_t(l)].common : -1;
+    n.first = std::min(nodes_[size_t(l)].first, nodes_[size_t(r)].first);
     return id;
   }
 
-  // Pushes the child pairs of (a, b) that may hold intersections; false when both are leaves
-  // (or, with keep_leaves, re-pushes the pair itself so that it becomes a task).
-  bool expand(int a, int b, std::vector<std::pair<int, int>>& out, bool keep_leaves) {
-    const Node &A = nodes_[size_t(a)], &B = nodes_[size_t(b)];
-    if (a != b && !A.box.overlaps(B.box)) return true;
-    const bool la = A.left < 0, lb = B.left < 0;
-    if (la && lb) {
-      if (keep_leaves) out.emplace_back(a, b);
-      return keep_leaves;
-    }
-    if (a == b) {
-      out.emplace_back(A.left, A.left);
-      out.emplace_back(A.right, A.right);
-      out.emplace_back(A.left, A.right);
-    } else if (lb || (!la && A.box.hi.x() - A.box.lo.x() + A.box.hi.y() - A.box.lo.y() + A.box.hi.z() - A.box.lo.z() >=
-                                  B.box.hi.x() - B.box.lo.x() + B.box.hi.y() - B.box.lo.y() + B.box.hi.z() - B.box.lo.z())) {
-      out.emplace_back(A.left, b);
-      out.emplace_back(A.right, b);
-    } else {
-      out.emplace_back(a, B.left);
-      out.emplace_back(a, B.right);
-    }
-    return true;
+  void buildHierarchy() {
+    const int nt = int(boxes_.size());
+    std::vector<Item> items(static_cast<size_t>(nt));
+    for (int t = 0; t < nt; ++t) items[size_t(t)] = Item{boxes_[size_t(t)].lo + boxes_[size_t(t)].hi, t};
+    nodes_.reserve(size_t(2 * nt / kLeaf + 2));
+    if (nt > 0) build(items, 0, nt);
   }
 
-  void leafPairs(int a, int b, SelfIntersection& best) const {
-    const Node &A = nodes_[size_t(a)], &B = nodes_[size_t(b)];
-    // A budget on pair tests: fans of long triangles from one vertex (a gear's caps) put every
-    // pair's boxes over each other, which no hierarchy can separate.
-    if (work_.fetch_add((long long)(A.end - A.begin) * (B.end - B.begin), std::memory_order_relaxed) > budget_) {
-      aborted_.store(true, std::memory_order_relaxed);
+  // One step of the search of task t: either pushes the node pairs below it onto `out`, or
+  // (split_only) keeps a pair that has a leaf as it is.
+  void step(Task t, std::vector<Task>& out, Found* f) {
+    const Node* A = &nodes_[size_t(t.a)];
+    // Every pair below has a first triangle ≥ the lower node's first: none can beat a pair found
+    // with a smaller first triangle.
+    const int first = std::min(A->first, nodes_[size_t(t.b)].first);
+    if ((std::uint64_t(first) << 32) > (best_.load(std::memory_order_relaxed) | 0xffffffffu)) return;
+    if (t.a == t.b) {
+      if (A->common >= 0) return;  // every pair shares that vertex: the star pass has them
+      if (A->leaf()) {
+        if (!f) return out.push_back(t);
+        for (int i = A->begin; i < A->end; ++i)
+          for (int j = i + 1; j < A->end; ++j) leafPair(order_[size_t(i)], order_[size_t(j)], *f);
+        return;
+      }
+      out.push_back({A->left, A->left, kAllSlots});
+      out.push_back({A->right, A->right, kAllSlots});
+      out.push_back({A->left, A->right, kAllSlots});
       return;
     }
-    for (int i = A.begin; i < A.end; ++i)
-      for (int j = (a == b ? i + 1 : B.begin); j < B.end; ++j) {
-        int s = order_[size_t(i)], t = order_[size_t(j)];
-        if (s > t) std::swap(s, t);
-        if (best.triangle_a >= 0 && std::pair(s, t) >= std::pair(best.triangle_a, best.triangle_b)) continue;
-        if (!boxes_[size_t(s)].overlaps(boxes_[size_t(t)])) continue;
-        Vec3 at;
-        if (intersects(s, t, &at) && deeperThanTolerance(s, t)) best = SelfIntersection{s, t, at};
+    const Node* B = &nodes_[size_t(t.b)];
+    if (!A->box.overlaps(B->box)) return;
+    if (A->common >= 0 && A->common == B->common) return;
+    if (!A->leaf() && !B->leaf()) {
+      if (A->box.size() >= B->box.size()) {
+        out.push_back({A->left, t.b, kAllSlots});
+        out.push_back({A->right, t.b, kAllSlots});
+      } else {
+        out.push_back({t.a, B->left, kAllSlots});
+        out.push_back({t.a, B->right, kAllSlots});
       }
+      return;
+    }
+    if (!f) return out.push_back(t);
+    if (!A->leaf()) {
+      std::swap(t.a, t.b);
+      std::swap(A, B);
+    }
+    // A is a leaf: keep those of its triangles that reach into B's box and do not pass through
+    // B's common vertex.
+    unsigned mask = 0;
+    for (int i = A->begin; i < A->end; ++i) {
+      const unsigned bit = 1u << (i - A->begin);
+      const int s = order_[size_t(i)];
+      if ((t.mask & bit) && !(B->common >= 0 && has(s, B->common)) && boxes_[size_t(s)].overlaps(B->box) &&
+          (!loose_[size_t(s)] || meetsBox(s, B->box)))
+        mask |= bit;
+    }
+    if (mask == 0) return;
+    if (!B->leaf()) {
+      out.push_back({t.a, B->left, mask});
+      out.push_back({t.a, B->right, mask});
+      return;
+    }
+    for (int i = A->begin; i < A->end; ++i)
+      if (mask & (1u << (i - A->begin)))
+        for (int j = B->begin; j < B->end; ++j) leafPair(order_[size_t(i)], order_[size_t(j)], *f);
+  }
+
+  void leafPair(int s, int t, Found& f) {
+    if (sharesAny(s, t) || !boxes_[size_t(s)].overlaps(boxes_[size_t(t)])) return;
+    const Box &bs = boxes_[size_t(s)], &bt = boxes_[size_t(t)];
+    if ((loose_[size_t(s)] && !meetsBox(s, bt)) || (loose_[size_t(t)] && !meetsBox(t, bs))) return;
+    consider(s, t, f);
+  }
+
+  void searchHierarchy(std::vector<Found>& found) {
+    // Split the self-search of the root into independent node pairs, then search them in parallel.
+    std::vector<Task> tasks{{0, 0, kAllSlots}}, next;
+    for (int round = 0; round < 8 && tasks.size() < 4096; ++round) {
+      next.clear();
+      for (const Task& t : tasks) step(t, next, nullptr);
+      tasks.swap(next);
+    }
+    std::vector<std::vector<Task>> stacks(found.size());
+    parallelItems(tasks.size(), 1, found.size(), [&](size_t th, size_t i) {
+      std::vector<Task>& stack = stacks[th];
+      stack.assign(1, tasks[i]);
+      while (!stack.empty()) {
+        const Task t = stack.back();
+        stack.pop_back();
+        step(t, stack, &found[th]);
+      }
+    });
   }
 
   // How far each triangle reaches through the other's plane, the smaller of the two: two
@@ -412,37 +701,30 @@ private:
     return true;
   }
 
-public:
-  bool complete() const { return !aborted_.load(); }
-
-private:
   const TriangleMesh& m_;
-  double tolerance_ = 0;
-  long long budget_ = 0;
-  mutable std::atomic<long long> work_{0};
-  mutable std::atomic<bool> aborted_{false};
+  double tolerance_ = 0, slack_ = 0;
+  std::atomic<std::uint64_t> best_{~std::uint64_t(0)};  // smallest intersecting pair found so far
   std::vector<int> canon_, order_;
+  std::vector<std::array<int, 3>> corners_;  // each triangle's corners as canonical vertex ids
   std::vector<Box> boxes_;
+  std::vector<char> loose_;  // the triangle fills little of its box (see the constructor)
   std::vector<Node> nodes_;
 };
 
 }  // namespace
 
-std::optional<SelfIntersection> findSelfIntersection(const TriangleMesh& mesh, double tolerance, bool* complete) {
-  Finder f(mesh, tolerance);
-  auto hit = f.run();
-  if (complete) *complete = f.complete();
-  return hit;
+std::optional<SelfIntersection> findSelfIntersection(const TriangleMesh& mesh, double tolerance) {
+  return Finder(mesh, tolerance).run();
 }
 
-bool requireNoSelfIntersection(const TriangleMesh& mesh, const std::string& source, double tolerance) {
-  bool complete = true;
-  const auto hit = findSelfIntersection(mesh, tolerance, &complete);
-  if (!hit) return complete;
+void requireNoSelfIntersection(const TriangleMesh& mesh, const std::string& source, double tolerance,
+                               const std::string& hint) {
+  const auto hit = findSelfIntersection(mesh, tolerance);
+  if (!hit) return;
   char buf[160];
   std::snprintf(buf, sizeof buf, "the surface intersects itself near (%.6g, %.6g, %.6g)", hit->point.x(),
                 hit->point.y(), hit->point.z());
-  throw Error(source, std::string(buf) + " (not a simple polyhedron)");
+  throw Error(source, std::string(buf) + " (not a simple polyhedron)" + hint);
 }
 
 }  // namespace dg

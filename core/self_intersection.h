@@ -22,19 +22,18 @@ struct SelfIntersection {
 // pinched vertex split by prepareMesh) is not an intersection, but touching along a segment or
 // at a vertex lying on another triangle is. Among all intersecting pairs the smallest
 // (triangle_a, triangle_b) is returned, so the answer does not depend on the thread count.
-// Candidates come from a bounding-volume hierarchy: O(n log n) for a mesh of evenly sized
-// triangles. With a `tolerance` (file units) a pair counts only when each triangle reaches
-// through the other's plane by more than it: crossings within the input's rounding (a vertex
-// that lies on a face in the file, moved a hair across by float32 rounding far from the
-// origin) are contact, not intersection.
-// The search stops after about 50 pair tests per triangle (fans of long triangles from one
-// vertex overlap pairwise, which no hierarchy separates); `complete` then says false, and a pair
-// may have gone unseen.
-std::optional<SelfIntersection> findSelfIntersection(const TriangleMesh& mesh, double tolerance = 0,
-                                                     bool* complete = nullptr);
+// The search is complete: pairs sharing a vertex are found around that vertex (the arcs they
+// project to on a sphere about it), pairs sharing nothing in a bounding-volume hierarchy of the
+// triangles; neither degrades on fans of long triangles from one vertex (a gear's caps).
+// O(n log n) for the usual meshes, on every hardware thread. With a `tolerance` (file units) a
+// pair counts only when each triangle reaches through the other's plane by more than it:
+// crossings within the input's rounding (a vertex that lies on a face in the file, moved a hair
+// across by float32 rounding far from the origin) are contact, not intersection.
+std::optional<SelfIntersection> findSelfIntersection(const TriangleMesh& mesh, double tolerance = 0);
 
 // Throws dg::Error(source, "the surface intersects itself at (x, y, z) ...") when
-// findSelfIntersection finds a pair; returns whether the search was complete.
-bool requireNoSelfIntersection(const TriangleMesh& mesh, const std::string& source, double tolerance = 0);
+// findSelfIntersection finds a pair, the message ending with `hint` (roundingHint, core/precision.h).
+void requireNoSelfIntersection(const TriangleMesh& mesh, const std::string& source, double tolerance = 0,
+                               const std::string& hint = {});
 
 }  // namespace dg

@@ -67,6 +67,33 @@ TriangleMesh starPrism() {
   return m;
 }
 
+// A cone over an n-gon: n long, thin triangles fanned from the apex and n from the base's
+// centre, the shape of a gear's caps (every pair of a fan shares the fan's vertex and nearly
+// every pair's boxes overlap). Closed and simple.
+TriangleMesh fanCone(int n, double radius, double height) {
+  TriangleMesh m;
+  m.positions = {Vec3(0, 0, height), Vec3(0, 0, 0)};
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * M_PI * i / n;
+    m.positions.push_back(Vec3(radius * std::cos(a), radius * std::sin(a), 0));
+  }
+  for (int i = 0; i < n; ++i) {
+    const int r0 = 2 + i, r1 = 2 + (i + 1) % n;
+    m.triangles.push_back({0, r0, r1});
+    m.triangles.push_back({1, r1, r0});
+  }
+  return m;
+}
+
+// The smallest pair (i, j) whose two triangles alone intersect, searched over all pairs.
+std::optional<std::pair<int, int>> bruteForce(const TriangleMesh& m) {
+  const int n = int(m.triangles.size());
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j)
+      if (findSelfIntersection(soup(m.positions, {m.triangles[size_t(i)], m.triangles[size_t(j)]}))) return std::pair(i, j);
+  return std::nullopt;
+}
+
 }  // namespace
 
 TEST(SelfIntersection, ClosedSolidsHaveNone) {
@@ -180,4 +207,55 @@ TEST(SelfIntersection, CostAgainstImportOnTheCorpus) {
     std::printf("%-40s %8zu triangles  import %.3f s  self-intersection test %.3f s (%s)\n", f, raw.triangles.size(),
                 import_s, test_s, hit ? "found" : "none");
   }
+}
+
+// Fans of long triangles from one vertex: the search stays complete and fast (it used to stop at
+// a budget of pair tests there), with and without a planted crossing.
+TEST(SelfIntersection, FansOfLongTriangles) {
+  const int n = 10000;
+  const TriangleMesh cone = fanCone(n, 50, 100);
+  auto t0 = std::chrono::steady_clock::now();
+  EXPECT_FALSE(findSelfIntersection(cone));
+  std::printf("fan cone of %zu triangles: %.3f s\n", cone.triangles.size(),
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  // A rim vertex moved on along the rim past its two neighbours: its fan triangles fold over
+  // their neighbours' (crossings only between triangles that share the apex or the centre).
+  TriangleMesh folded = cone;
+  const int k = 2 + n / 3;
+  const double a = 2 * M_PI * (n / 3 + 2.5) / n;
+  folded.positions[size_t(k)] = Vec3(50 * std::cos(a), 50 * std::sin(a), 0);
+  const auto hit = findSelfIntersection(folded);
+  ASSERT_TRUE(hit);
+  EXPECT_TRUE(findSelfIntersection(soup(folded.positions, {folded.triangles[size_t(hit->triangle_a)],
+                                                           folded.triangles[size_t(hit->triangle_b)]})));
+  // The base's centre lifted to half height and moved out beyond the apex cone's side: the base
+  // fan pierces the apex fan (crossings between triangles that share nothing).
+  TriangleMesh pierced = cone;
+  pierced.positions[1] = Vec3(40, 0, 50);
+  EXPECT_TRUE(findSelfIntersection(pierced));
+}
+
+// Small fans with random rims (some folding over themselves) against the search over all pairs.
+TEST(SelfIntersection, FansMatchBruteForce) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> jitter(-1.5, 1.5);
+  int with = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    const int n = 60;
+    TriangleMesh m = fanCone(n, 50, trial % 2 ? 100 : 3);
+    for (int moved = 0; moved < trial % 4; ++moved) {
+      const int k = 2 + int(rng() % unsigned(n));
+      const double a = 2 * M_PI * (k - 2 + jitter(rng)) / n;
+      m.positions[size_t(k)] = Vec3(50 * std::cos(a), 50 * std::sin(a), jitter(rng));
+    }
+    const auto fast = findSelfIntersection(m);
+    const auto brute = bruteForce(m);
+    ASSERT_EQ(bool(fast), bool(brute)) << trial;
+    if (fast) {
+      ++with;
+      EXPECT_EQ(fast->triangle_a, brute->first) << trial;
+      EXPECT_EQ(fast->triangle_b, brute->second) << trial;
+    }
+  }
+  EXPECT_GT(with, 3);  // the moved vertices made crossings in several trials
 }
