@@ -117,12 +117,37 @@ TriangleMesh curvedPart(int rings) {
   return m;
 }
 
+// A UV sphere of radius 50 mm: `rings` latitude rings of 2·rings points, poles fanned;
+// 4·rings·(rings − 1) triangles (the model JSON's worst case: a face per triangle, every vertex
+// listed).
+TriangleMesh uvSphere(int rings) {
+  const int per_ring = 2 * rings;
+  TriangleMesh m;
+  m.positions.push_back(Vec3(0, 0, 50));
+  for (int r = 1; r < rings; ++r)
+    for (int s = 0; s < per_ring; ++s) {
+      const double th = std::numbers::pi * r / rings, ph = 2 * std::numbers::pi * s / per_ring;
+      m.positions.push_back(50 * Vec3(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)));
+    }
+  m.positions.push_back(Vec3(0, 0, -50));
+  const int south = int(m.positions.size()) - 1;
+  auto at = [&](int r, int s) { return 1 + (r - 1) * per_ring + (s % per_ring); };
+  for (int s = 0; s < per_ring; ++s) m.triangles.push_back({0, at(1, s), at(1, s + 1)});
+  for (int r = 1; r + 1 < rings; ++r)
+    for (int s = 0; s < per_ring; ++s) {
+      m.triangles.push_back({at(r, s), at(r + 1, s), at(r + 1, s + 1)});
+      m.triangles.push_back({at(r, s), at(r + 1, s + 1), at(r, s + 1)});
+    }
+  for (int s = 0; s < per_ring; ++s) m.triangles.push_back({south, at(rings - 1, s + 1), at(rings - 1, s)});
+  return m;
+}
+
 // ---- measurements in forked children ----------------------------------------------------
 
 // What a child sends back through its pipe (plain bytes: both ends are this same binary).
 struct ChildReport {
   int ok = 0;
-  double import_s = 0, prepare_s = 0, build_s = 0;
+  double import_s = 0, prepare_s = 0, build_s = 0, json_s = 0;
   double base_kib = 0, peak_kib = 0;  // resident set at the start, and its high-water mark
   long long triangles = 0, vertices = 0, faces = 0, model_vertices = 0;
   char error[1024] = {};
@@ -216,18 +241,21 @@ ChildReport inChild(const std::function<void(ChildReport&)>& work) {
 struct Row {
   std::string name, source;
   long long triangles = 0, vertices = 0, faces = 0, model_vertices = 0;
-  double import_s = 0, prepare_s = 0, build_s = 0;
+  double import_s = 0, prepare_s = 0, build_s = 0, json_s = 0;
   double peak_import_mib = 0, peak_total_mib = 0, base_mib = 0;
   double timeRatio() const { return (prepare_s + build_s) / import_s; }
+  // `model --json` against the import alone: (import + prepare + build + JSON) / import.
+  double commandRatio() const { return (import_s + prepare_s + build_s + json_s) / import_s; }
   double memoryRatio() const { return peak_total_mib / peak_import_mib; }
 };
 
-Row measure(const std::string& name, const std::string& path, int repeat) {
+// `json_path`: where child B writes the model document (removed after each run).
+Row measure(const std::string& name, const std::string& path, int repeat, const std::string& json_path) {
   Row row;
   row.name = name;
   row.source = path;
   const double inf = std::numeric_limits<double>::infinity();
-  row.import_s = row.prepare_s = row.build_s = inf;
+  row.import_s = row.prepare_s = row.build_s = row.json_s = inf;
   for (int i = 0; i < repeat; ++i) {
     // A: assimp's import alone.
     const ChildReport a = inChild([&](ChildReport& r) {
@@ -248,6 +276,16 @@ Row measure(const std::string& name, const std::string& path, int repeat) {
       t0 = std::chrono::steady_clock::now();
       const DualModel model = buildDualModel(loaded);
       r.build_s = secondsSince(t0);
+      t0 = std::chrono::steady_clock::now();
+      {
+        std::ofstream out(json_path, std::ios::binary | std::ios::trunc);
+        writeModelJson(out, model);
+        out.flush();
+        if (!out) throw Error(json_path, "write failed");
+      }
+      r.json_s = secondsSince(t0);
+      std::error_code ec;
+      fs::remove(json_path, ec);
       r.triangles = (long long)raw.triangles.size();
       r.vertices = (long long)raw.positions.size();
       r.faces = (long long)model.faces.size();
@@ -261,6 +299,7 @@ Row measure(const std::string& name, const std::string& path, int repeat) {
     row.import_s = std::min({row.import_s, a.import_s, b.import_s});
     row.prepare_s = std::min(row.prepare_s, b.prepare_s);
     row.build_s = std::min(row.build_s, b.build_s);
+    row.json_s = std::min(row.json_s, b.json_s);
     // Peaks do not depend on timing; keep the largest seen.
     row.peak_import_mib = std::max(row.peak_import_mib, a.peak_kib / 1024);
     row.peak_total_mib = std::max(row.peak_total_mib, b.peak_kib / 1024);
@@ -271,6 +310,7 @@ Row measure(const std::string& name, const std::string& path, int repeat) {
   row.import_s = std::max(row.import_s, tick);
   row.prepare_s = std::max(row.prepare_s, tick);
   row.build_s = std::max(row.build_s, tick);
+  row.json_s = std::max(row.json_s, tick);
   row.peak_import_mib = std::max(row.peak_import_mib, 1.0 / 1024);
   return row;
 }
@@ -329,7 +369,7 @@ std::string pad(const std::string& s, std::size_t width, bool left = false) {
 
 std::string table(const std::vector<Row>& rows, int repeat) {
   const std::vector<std::string> head = {"file",    "triangles",  "faces",   "import s",
-                                         "prepare s", "build s",  "ratio",   "peak import MiB",
+                                         "prepare s", "build s",  "ratio",   "json s", "cmd ratio", "peak import MiB",
                                          "peak total MiB", "ratio", "targets"};
   std::vector<std::vector<std::string>> cells = {head};
   for (const Row& r : rows) {
@@ -338,7 +378,8 @@ std::string table(const std::vector<Row>& rows, int repeat) {
     if (!(r.memoryRatio() < kMemoryRatioTarget)) verdict += "memory ";
     verdict = verdict.empty() ? "met" : "missed: " + verdict.substr(0, verdict.size() - 1);
     cells.push_back({r.name, std::to_string(r.triangles), std::to_string(r.faces), fixed(r.import_s, 4),
-                     fixed(r.prepare_s, 4), fixed(r.build_s, 4), fixed(r.timeRatio(), 2),
+                     fixed(r.prepare_s, 4), fixed(r.build_s, 4), fixed(r.timeRatio(), 2), fixed(r.json_s, 4),
+                     fixed(r.commandRatio(), 2),
                      fixed(r.peak_import_mib, 1), fixed(r.peak_total_mib, 1), fixed(r.memoryRatio(), 2),
                      verdict});
   }
@@ -348,7 +389,9 @@ std::string table(const std::vector<Row>& rows, int repeat) {
   std::ostringstream out;
   out << "model build benchmark: best of " << repeat << " run" << (repeat == 1 ? "" : "s")
       << "; ratio = (prepare + build) / import (target <= " << kTimeRatioTarget
-      << "), peak total / peak import (target < " << kMemoryRatioTarget << ")\n";
+      << "), peak total / peak import (target < " << kMemoryRatioTarget
+      << "); json s: writeModelJson to a file; cmd ratio = (import + prepare + build + json) / import, "
+         "what `model --json` costs against the import\n";
   for (const auto& row : cells) {
     for (std::size_t c = 0; c < row.size(); ++c) {
       const bool left = c == 0 || c + 1 == row.size();
@@ -378,6 +421,8 @@ Json rowsJson(const std::vector<Row>& rows, int repeat) {
                     {"prepare_s", r.prepare_s},
                     {"build_s", r.build_s},
                     {"time_ratio", r.timeRatio()},
+                    {"json_s", r.json_s},
+                    {"command_ratio", r.commandRatio()},
                     {"base_mib", r.base_mib},
                     {"peak_import_mib", r.peak_import_mib},
                     {"peak_total_mib", r.peak_total_mib},
@@ -396,7 +441,7 @@ void addBenchCommand(CLI::App& root) {
     std::vector<std::string> files;
     bool generated = false;
     int repeat = 3;
-    long long gear_triangles = 1000000, curved_triangles = 1000000;
+    long long gear_triangles = 1000000, curved_triangles = 1000000, sphere_triangles = 1000000;
     std::string json, corpus;
   };
   auto args = std::make_shared<Args>();
@@ -407,13 +452,16 @@ void addBenchCommand(CLI::App& root) {
   cmd->add_option("FILES", args->files,
                   "Mesh files (default: the closed CAD-like corpus meshes, when the corpus is found)");
   cmd->add_flag("--generated", args->generated,
-                "Also measure two generated meshes: a gear plate (many planar side faces, two huge "
-                "caps) and a curved part (a face per triangle)");
+                "Also measure three generated meshes: a gear plate (many planar side faces, two huge "
+                "caps), a curved part (a face per triangle) and a UV sphere");
   cmd->add_option("--gear-triangles", args->gear_triangles,
                   "Triangles of the generated gear plate (about; 0 leaves it out)")
       ->check(CLI::Range(0LL, 20000000LL));
   cmd->add_option("--curved-triangles", args->curved_triangles,
                   "Triangles of the generated curved part (about; 0 leaves it out)")
+      ->check(CLI::Range(0LL, 20000000LL));
+  cmd->add_option("--sphere-triangles", args->sphere_triangles,
+                  "Triangles of the generated UV sphere (about; 0 leaves it out)")
       ->check(CLI::Range(0LL, 20000000LL));
   cmd->add_option("--repeat", args->repeat, "Runs per mesh; times are the best of them")
       ->check(CLI::Range(1, 1000));
@@ -440,28 +488,34 @@ void addBenchCommand(CLI::App& root) {
     for (const std::string& f : args->files) inputs.push_back({fs::path(f).filename().string(), f, f});
 
     TempFolder temp;
+    temp.path = fs::temp_directory_path() / ("dualgrasp-bench-" + std::to_string(::getpid()));
+    fs::create_directories(temp.path);
     if (args->generated) {
-      temp.path = fs::temp_directory_path() / ("dualgrasp-bench-" + std::to_string(::getpid()));
-      fs::create_directories(temp.path);
       const int teeth = args->gear_triangles > 0 ? int(std::max(4LL, args->gear_triangles / 16)) : 0;
       const int rings =
           args->curved_triangles > 0 ? int(std::max(3LL, std::llround(std::sqrt(args->curved_triangles / 4.0)))) : 0;
       const std::string gear = (temp.path / "gear-plate.stl").string();
       const std::string curved = (temp.path / "curved-part.stl").string();
+      const int sphere_rings =
+          args->sphere_triangles > 0 ? int(std::max(3LL, std::llround(std::sqrt(args->sphere_triangles / 4.0)))) : 0;
+      const std::string sphere = (temp.path / "uv-sphere.stl").string();
       // Written by a child, so this process never holds the generated mesh.
       inChild([&](ChildReport&) {
         if (teeth > 0) writeBinaryStl(gearPlate(teeth), gear, "dualgrasp bench generated mesh");
         if (rings > 0) writeBinaryStl(curvedPart(rings), curved, "dualgrasp bench generated mesh");
+        if (sphere_rings > 0) writeBinaryStl(uvSphere(sphere_rings), sphere, "dualgrasp bench generated mesh");
       });
       if (teeth > 0)
         inputs.push_back({"generated gear plate", gear, "generated: gear plate, " + std::to_string(teeth) + " teeth"});
       if (rings > 0)
         inputs.push_back({"generated curved part", curved, "generated: ellipsoid, " + std::to_string(rings) + " rings"});
+      if (sphere_rings > 0)
+        inputs.push_back({"generated UV sphere", sphere, "generated: UV sphere, " + std::to_string(sphere_rings) + " rings"});
     }
 
     std::vector<Row> rows;
     for (const Input& in : inputs) {
-      rows.push_back(measure(in.name, in.path, args->repeat));
+      rows.push_back(measure(in.name, in.path, args->repeat, (temp.path / "model.json").string()));
       rows.back().source = in.source;
     }
     Json j;

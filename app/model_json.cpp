@@ -1,9 +1,11 @@
 #include "app/model_json.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
+#include <string_view>
 
 #include "core/error.h"
 
@@ -108,26 +110,156 @@ void putNested(std::ostream& out, const Json& j, int level, std::string& scratch
   out.write(scratch.data() + start, std::streamsize(scratch.size() - start));
 }
 
-// A member "key": [ ... ] of the top-level object, elements made one at a time.
-template <class Make>
-void putArray(std::ostream& out, const char* key, size_t n, int level, const std::string& source, Make make,
-              std::string& scratch) {
-  const std::string pad(size_t(level), ' ');
-  out << pad << '"' << key << "\": ";
-  if (n == 0) {
-    out << "[]";
-    return;
+// The per-element arrays (faces, vertices, edges, hull facets) written straight from the model in
+// dump(1)'s layout, byte for byte: numbers by the formatting dump itself uses
+// (nlohmann::detail::to_chars, shortest round trip), no Json tree per element (most of the time
+// of a large document went into building and dumping those).
+class ElementWriter {
+public:
+  ElementWriter(std::ostream& out, const std::string& source) : out_(out), source_(source) { buf_.reserve(kFlush + 4096); }
+  void flush() {
+    out_.write(buf_.data(), std::streamsize(buf_.size()));
+    buf_.clear();
   }
-  out << "[\n";
-  for (size_t i = 0; i < n; ++i) {
-    const Json e = make(i);
-    requireFinite(e, source);
-    out << pad << ' ';
-    putNested(out, e, level + 1, scratch);
-    out << (i + 1 < n ? ",\n" : "\n");
+  void raw(std::string_view s) {
+    buf_.append(s);
+    if (buf_.size() > kFlush) flush();
   }
-  out << pad << ']';
-}
+  void line(int indent) {
+    buf_ += '\n';
+    buf_.append(size_t(indent), ' ');
+  }
+  void number(double x) {
+    if (!std::isfinite(x)) throw Error(source_, "internal error: a non-finite number reached the output");
+    char t[64];
+    buf_.append(t, nlohmann::detail::to_chars(t, t + sizeof t, x));
+  }
+  void integer(long long v) {
+    char t[24];
+    buf_.append(t, std::to_chars(t, t + sizeof t, v).ptr);
+  }
+  void boolean(bool b) { buf_.append(b ? "true" : "false"); }
+  void string(const std::string& s) {
+    bool plain = true;
+    for (unsigned char c : s) plain = plain && c >= 0x20 && c < 0x7f && c != '"' && c != '\\';
+    if (plain) {
+      buf_ += '"';
+      buf_ += s;
+      buf_ += '"';
+    } else {
+      buf_ += Json(s).dump(-1, ' ', false, Json::error_handler_t::replace);
+    }
+  }
+  // "key": at the start of a member line of an object at `indent` (first: no comma before).
+  void key(const char* k, int indent, bool first) {
+    if (!first) buf_ += ',';
+    line(indent + 1);
+    buf_ += '"';
+    buf_ += k;
+    buf_.append("\": ");
+  }
+  void close(char bracket, int indent) {
+    line(indent);
+    buf_ += bracket;
+  }
+  // As vec(): −0 written as 0.
+  void vec(const Vec3& v, int indent) {
+    buf_ += '[';
+    for (int k = 0; k < 3; ++k) {
+      if (k) buf_ += ',';
+      line(indent + 1);
+      number(v[k] + 0.0);
+    }
+    close(']', indent);
+  }
+  template <class Ints>
+  void ints(const Ints& v, int indent) {
+    if (v.empty()) return buf_.append("[]"), void();
+    buf_ += '[';
+    for (size_t i = 0; i < v.size(); ++i) {
+      if (i) buf_ += ',';
+      line(indent + 1);
+      integer(v[i]);
+    }
+    close(']', indent);
+  }
+  void intLists(const std::vector<std::vector<int>>& v, int indent) {
+    if (v.empty()) return buf_.append("[]"), void();
+    buf_ += '[';
+    for (size_t i = 0; i < v.size(); ++i) {
+      if (i) buf_ += ',';
+      line(indent + 1);
+      ints(v[i], indent + 1);
+    }
+    close(']', indent);
+  }
+
+  // The elements, as faceJson / vertexJson / edgeJson / hullFacetJson, at `indent`.
+  void face(const DualModel& m, size_t i, int indent) {
+    const Face& f = m.faces[i];
+    buf_ += '{';
+    key("id", indent, true), integer((long long)i);
+    key("name", indent, false), string(f.name);
+    key("dual", indent, false), vec(f.dual, indent + 1);
+    key("sign", indent, false), integer(f.sign);
+    key("normal", indent, false), vec(f.normal, indent + 1);
+    key("offset", indent, false), number(f.offset);
+    key("area", indent, false), number(f.area);
+    key("loops", indent, false), intLists(f.loops, indent + 1);
+    key("neighbors", indent, false), intLists(f.neighbors, indent + 1);
+    key("on_hull", indent, false), boolean(f.on_hull);
+    close('}', indent);
+  }
+  void vertex(const DualModel& m, size_t i, int indent) {
+    buf_ += '{';
+    key("id", indent, true), integer((long long)i);
+    key("position", indent, false), vec(m.vertices[i].position, indent + 1);
+    key("faces", indent, false), ints(m.vertices[i].faces, indent + 1);
+    close('}', indent);
+  }
+  void edge(const Edge& e, int indent) {
+    buf_ += '{';
+    key("vertices", indent, true), ints(e.vertices, indent + 1);
+    key("faces", indent, false), ints(e.faces, indent + 1);
+    key("convex", indent, false), boolean(e.convex);
+    close('}', indent);
+  }
+  void hullFacet(const HullFacet& h, int indent) {
+    buf_ += '{';
+    key("dual", indent, true), vec(h.dual, indent + 1);
+    key("face", indent, false);
+    if (h.face >= 0) integer(h.face);
+    else buf_.append("null");
+    key("faces", indent, false), ints(h.faces, indent + 1);
+    key("area", indent, false), number(h.area);
+    close('}', indent);
+  }
+
+  // A member "key": [ ... ] of an object whose members sit at `level`.
+  template <class Element>
+  void array(const char* name, size_t n, int level, Element element) {
+    buf_.append(size_t(level), ' ');
+    buf_ += '"';
+    buf_ += name;
+    buf_.append("\": ");
+    if (n == 0) return buf_.append("[]"), void();
+    buf_.append("[\n");
+    for (size_t i = 0; i < n; ++i) {
+      buf_.append(size_t(level) + 1, ' ');
+      element(i, level + 1);
+      buf_.append(i + 1 < n ? ",\n" : "\n");
+      if (buf_.size() > kFlush) flush();
+    }
+    buf_.append(size_t(level), ' ');
+    buf_ += ']';
+  }
+
+private:
+  static constexpr size_t kFlush = 1 << 16;
+  std::ostream& out_;
+  const std::string& source_;
+  std::string buf_;
+};
 
 void requireFiniteVec(const Vec3& v, const std::string& what) {
   if (!v.allFinite()) throw Error(what, "internal error: a non-finite number reached the output");
@@ -181,16 +313,18 @@ void writeModelJson(std::ostream& out, const DualModel& m, const ModelJsonOption
     putNested(out, it.value(), 1, scratch);
     out << ",\n";
   }
-  putArray(out, "faces", m.faces.size(), 1, m.source, [&](size_t i) { return faceJson(m, i); }, scratch);
-  out << ",\n";
+  ElementWriter w(out, m.source);
+  w.array("faces", m.faces.size(), 1, [&](size_t i, int indent) { w.face(m, i, indent); });
+  w.raw(",\n");
   if (options.vertex_lists) {
-    putArray(out, "vertices", m.vertices.size(), 1, m.source, [&](size_t i) { return vertexJson(m, i); }, scratch);
-    out << ",\n";
-    putArray(out, "edges", m.edges.size(), 1, m.source, [&](size_t i) { return edgeJson(m.edges[i]); }, scratch);
-    out << ",\n";
+    w.array("vertices", m.vertices.size(), 1, [&](size_t i, int indent) { w.vertex(m, i, indent); });
+    w.raw(",\n");
+    w.array("edges", m.edges.size(), 1, [&](size_t i, int indent) { w.edge(m.edges[i], indent); });
+    w.raw(",\n");
   }
-  out << " \"hull\": {\n";
-  putArray(out, "faces", m.hull.size(), 2, m.source, [&](size_t i) { return hullFacetJson(m.hull[i]); }, scratch);
+  w.raw(" \"hull\": {\n");
+  w.array("faces", m.hull.size(), 2, [&](size_t i, int indent) { w.hullFacet(m.hull[i], indent); });
+  w.flush();
   out << ",\n  \"rest_facet\": " << Json(m.rest_hull_facet).dump() << ",\n  \"source\": \""
       << (m.hull_from_faces ? "faces" : "qhull") << "\"\n }\n}\n";
 }

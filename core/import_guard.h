@@ -1,8 +1,9 @@
 #pragma once
-// Checks on a mesh file made before any importer reads it, for what importers do not bound
-// themselves: the file's size, element counts declared in a header against the bytes that
-// follow, glTF's JSON nesting and node hierarchy depth (assimp recurses on both), and every file
-// a glTF or an OBJ refers to, which must lie inside the input's own folder.
+// Checks on a mesh file made before any importer reads it: the file's kind and size for every
+// format, and for what still goes to assimp (glTF, glb) what assimp does not bound itself: JSON
+// nesting and node hierarchy depth (it recurses on both) and every file the glTF refers to, which
+// must lie inside the input's own folder. The formats the project reads itself (OBJ, OFF, PLY,
+// STL) are checked by their readers as they read (core/mesh_readers.h), each check in one place.
 #include <cstdint>
 #include <string>
 
@@ -21,11 +22,7 @@ struct ImportLimits {
 //     max_json_depth, invalid JSON), has a node hierarchy deeper than max_node_depth, a node with
 //     two parents, a cycle or a child index out of range, or a buffer, image or shader URI that
 //     is absolute, has a scheme other than data:, contains a ".." segment, resolves (through
-//     symlinks) outside the file's folder, or names something other than a regular file;
-//   ply: a header whose declared element counts cannot fit in the bytes after it, a face with no
-//     vertex index, or a body shorter than declared;
-//   off: declared vertex and face counts that cannot fit in the file;
-//   obj: an mtllib reference that is absolute, a URI, or leaves the file's folder.
+//     symlinks) outside the file's folder, or names something other than a regular file.
 // Reads at most the file itself (never what it refers to); returns normally otherwise.
 void checkImportInput(const std::string& path, const ImportLimits& limits = {});
 

@@ -37,7 +37,8 @@ struct BoxQuery {
   std::array<GripperPlane, 6> planes;
   std::array<Vec3, 8> corners;
   Vec3 center, half, ext;  // ext: half extents of the box's model-frame AABB
-  Mat3 R;
+  Mat3 R, absR;            // absR = |R|, entrywise
+  Vec3 lo, hi;             // the model-frame AABB widened far beyond rounding (triangle reject)
 };
 
 BoxQuery makeQuery(const GripperBox& local, const Mat3& R, const Vec3& c, double diagonal) {
@@ -50,8 +51,14 @@ BoxQuery makeQuery(const GripperBox& local, const Mat3& R, const Vec3& c, double
   }
   q.center = R * local.center() + c;
   q.half = local.halfExtents();
-  q.ext = R.cwiseAbs() * q.half;
+  q.absR = R.cwiseAbs();
+  q.ext = q.absR * q.half;
   q.R = R;
+  // Far above the rounding of the plane sides (~1e-16 of the coordinates), far below any feature:
+  // a triangle this far outside cannot meet the open box in triangleHitsBox's arithmetic either.
+  const double margin = 1e-9 * (q.center.cwiseAbs().maxCoeff() + q.ext.maxCoeff() + diagonal);
+  q.lo = q.center - q.ext - Vec3::Constant(margin);
+  q.hi = q.center + q.ext + Vec3::Constant(margin);
   return q;
 }
 
@@ -66,11 +73,20 @@ inline bool nodeOverlaps(const double* lo, const double* hi, const BoxQuery& q) 
   }
   const Vec3 d = cn - q.center;
   for (int j = 0; j < 3; ++j) {
-    const Vec3 a = q.R.col(j);
-    const double r = std::abs(a.x()) * en.x() + std::abs(a.y()) * en.y() + std::abs(a.z()) * en.z();
-    if (std::abs(a.dot(d)) > q.half[j] + r) return false;
+    const double r = q.absR.col(j).dot(en);
+    if (std::abs(q.R.col(j).dot(d)) > q.half[j] + r) return false;
   }
   return true;
+}
+
+// The closed triangle p (9 coordinates) wholly beyond one side of the box's widened model-frame
+// AABB: a cheap reject before the six dual plane sides are evaluated.
+inline bool triangleOutsideAabb(const double* p, const BoxQuery& q) {
+  for (int k = 0; k < 3; ++k) {
+    const double lo = q.lo[k], hi = q.hi[k];
+    if ((p[k] < lo && p[3 + k] < lo && p[6 + k] < lo) || (p[k] > hi && p[3 + k] > hi && p[6 + k] > hi)) return true;
+  }
+  return false;
 }
 
 // Triangle (closed) against the open box: vertex inside, edge crossing a face, box edge
@@ -263,6 +279,7 @@ bool InterferenceChecker::surfaceIntersects(const GripperBox& local, const Mat3&
     if (node.count > 0) {
       for (int s = node.first; s < node.first + node.count; ++s) {
         const double* p = &tri_pos_[9 * static_cast<size_t>(s)];
+        if (triangleOutsideAabb(p, q)) continue;
         const Vec3 V[3] = {Vec3(p[0], p[1], p[2]), Vec3(p[3], p[4], p[5]), Vec3(p[6], p[7], p[8])};
         if (triangleHitsBox(V, &tri_vid_[3 * static_cast<size_t>(s)], q, hit)) {
           if (hit) hit->triangle = tri_ids_[s];

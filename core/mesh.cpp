@@ -225,15 +225,7 @@ double signedVolume(const TriangleMesh& mesh) {
 }
 
 TriangleMesh importMesh(const std::string& path) {
-  checkImportInput(path);  // size, declared counts, glTF depth and references, before assimp
-  std::error_code ec;
-  const fs::file_status st = fs::status(path, ec);
-  if (ec || !fs::exists(st)) throw Error(path, "no such file");
-  if (fs::is_directory(st)) throw Error(path, "is a directory, not a mesh file");
-  if (!fs::is_regular_file(st)) throw Error(path, "not a regular file");
-  const auto size = fs::file_size(path, ec);
-  if (ec) throw Error(path, "cannot read the file size: " + ec.message());
-  if (size == 0) throw Error(path, "empty file");
+  checkImportInput(path);  // a regular file of bounded size; glTF depth and references, before assimp
 
   const std::string ext = lower(fs::path(path).extension().string());
   const std::string bare = ext.empty() ? std::string{} : ext.substr(1);

@@ -428,14 +428,23 @@ TriangleMesh readPly(const std::string& path, const std::string& data, const Rea
     if (is_vertex) m.positions.resize(size_t(e.count));
     for (long long i = 0; i < e.count; ++i) {
       if (is_face) poly.clear();
+      // ASCII: one element a line, every value on it (PLY's own rule; a value short or over
+      // means the file is misread from there on).
+      bool first_value = true;
+      auto value = [&]() {
+        const std::string_view c = first_value ? at.next() : at.nextOnLine();
+        if (c.empty())
+          throw Error(path, "PLY " + e.name + " " + std::to_string(i) + " (line " + std::to_string(at.line()) +
+                                "): fewer values than its properties");
+        first_value = false;
+        return c;
+      };
       for (size_t k = 0; k < e.props.size(); ++k) {
         const auto& p = e.props[k];
         long long n = 1;
         if (p.list) {
           if (ascii) {
-            const std::string_view c = at.next();
-            if (c.empty()) throw Error(path, "ends inside element '" + e.name + "' " + std::to_string(i));
-            n = parseCount(c, path, at, "a list length");
+            n = parseCount(value(), path, at, "a list length");
           } else {
             const double c = bin.read(p.count_type);
             if (!(c >= 0)) throw Error(path, "negative list length in element '" + e.name + "' " + std::to_string(i));
@@ -449,8 +458,7 @@ TriangleMesh readPly(const std::string& path, const std::string& data, const Rea
         for (long long j = 0; j < n; ++j) {
           double v = 0;
           if (ascii) {
-            const std::string_view c = at.next();
-            if (c.empty()) throw Error(path, "ends inside element '" + e.name + "' " + std::to_string(i));
+            const std::string_view c = value();
             const bool coordinate = is_vertex && (int(k) == xyz[0] || int(k) == xyz[1] || int(k) == xyz[2]);
             v = parseCoordinate(c, path, at, coordinate ? &digits : nullptr);
           } else {
@@ -466,6 +474,9 @@ TriangleMesh readPly(const std::string& path, const std::string& data, const Rea
             poly.push_back(v >= 0 && v < double(m.positions.size()) && v == std::floor(v) ? int(v) : -1);
         }
       }
+      if (ascii && !e.props.empty() && !at.nextOnLine().empty())
+        throw Error(path, "PLY " + e.name + " " + std::to_string(i) + " (line " + std::to_string(at.line()) +
+                              "): more values than its properties");
       if (is_face) {
         if (list < 0) throw Error(path, "the face element has no list of vertex indices");
         addPolygon(m, poly, faces++, path);

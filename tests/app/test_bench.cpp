@@ -16,7 +16,8 @@ namespace {
 
 void expectPositiveRow(const json& row) {
   for (const char* k : {"triangles", "vertices", "faces", "model_vertices", "import_s", "prepare_s", "build_s",
-                        "time_ratio", "base_mib", "peak_import_mib", "peak_total_mib", "memory_ratio"}) {
+                        "time_ratio", "json_s", "command_ratio", "base_mib", "peak_import_mib", "peak_total_mib",
+                        "memory_ratio"}) {
     ASSERT_TRUE(row.contains(k)) << k;
     ASSERT_TRUE(row[k].is_number()) << k;
     const double v = row[k].get<double>();
@@ -26,6 +27,11 @@ void expectPositiveRow(const json& row) {
   // The ratios are what the columns say they are.
   EXPECT_NEAR(row["time_ratio"].get<double>(),
               (row["prepare_s"].get<double>() + row["build_s"].get<double>()) / row["import_s"].get<double>(), 1e-9);
+  EXPECT_NEAR(row["command_ratio"].get<double>(),
+              (row["import_s"].get<double>() + row["prepare_s"].get<double>() + row["build_s"].get<double>() +
+               row["json_s"].get<double>()) /
+                  row["import_s"].get<double>(),
+              1e-9);
   EXPECT_NEAR(row["memory_ratio"].get<double>(),
               row["peak_total_mib"].get<double>() / row["peak_import_mib"].get<double>(), 1e-9);
   // Both peaks include the process the child started as.
@@ -71,14 +77,15 @@ TEST(Bench, GeneratedMeshesSmallAndCleanedUp) {
   const char* old = std::getenv("TMPDIR");
   const std::string saved = old ? old : "";
   setenv("TMPDIR", dir.path.c_str(), 1);
-  RunResult r = runDualgrasp("bench model --generated --gear-triangles 640 --curved-triangles 400 --repeat 1 --json -");
+  RunResult r = runDualgrasp("bench model --generated --gear-triangles 640 --curved-triangles 400 --sphere-triangles 400 --repeat 1 --json -");
   if (old) setenv("TMPDIR", saved.c_str(), 1); else unsetenv("TMPDIR");
   ASSERT_EQ(r.status, 0) << r.err;
   const json j = json::parse(r.out);
-  // No FILES: the corpus rows come first when the corpus is found, then the two generated.
-  ASSERT_GE(j["rows"].size(), 2u);
-  const json& gear = j["rows"][j["rows"].size() - 2];
-  const json& curved = j["rows"][j["rows"].size() - 1];
+  // No FILES: the corpus rows come first when the corpus is found, then the three generated.
+  ASSERT_GE(j["rows"].size(), 3u);
+  const json& gear = j["rows"][j["rows"].size() - 3];
+  const json& curved = j["rows"][j["rows"].size() - 2];
+  const json& sphere = j["rows"][j["rows"].size() - 1];
   EXPECT_EQ(gear["name"], "generated gear plate");
   EXPECT_EQ(curved["name"], "generated curved part");
   expectPositiveRow(gear);
@@ -90,6 +97,13 @@ TEST(Bench, GeneratedMeshesSmallAndCleanedUp) {
   EXPECT_EQ(curved["triangles"], 400);
   EXPECT_EQ(curved["model_vertices"], 202);
   EXPECT_EQ(curved["faces"], 400);
+  // 10 rings: 9 latitude circles of 20 points and two poles; 40 polar triangles and 8 bands of
+  // 20 planar quads (two triangles each, one face).
+  EXPECT_EQ(sphere["name"], "generated UV sphere");
+  expectPositiveRow(sphere);
+  EXPECT_EQ(sphere["triangles"], 360);
+  EXPECT_EQ(sphere["model_vertices"], 182);
+  EXPECT_EQ(sphere["faces"], 40 + 8 * 20);
   std::size_t left = 0;
   for (const auto& e : std::filesystem::directory_iterator(dir.path)) left += e.path().filename().string().rfind("dualgrasp-bench-", 0) == 0;
   EXPECT_EQ(left, 0u);

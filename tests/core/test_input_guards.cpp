@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "core/import_guard.h"
 #include "core/input_file.h"
+#include "core/mesh.h"
 #include "core/output_file.h"
 
 using namespace dg;
@@ -89,47 +90,43 @@ TEST(ImportGuard, GltfReferencesStayInTheFolder) {
   EXPECT_NE(refusal([&] { checkImportInput(withUri("buffers", "fifo.bin")); }).find("not a regular file"), std::string::npos);
 }
 
-TEST(ImportGuard, PlyAndOffCounts) {
+// PLY and OFF never reach assimp: their readers (core/mesh_readers.h) refuse what the import
+// guard used to, each check in one place (importMesh = the guard, then the reader).
+TEST(ImportGuard, PlyAndOffRefusedByTheirReaders) {
   Dir d;
   const std::string head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
                            "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
-  EXPECT_EQ(refusal([&] { checkImportInput(d.put("in/ok.ply", head + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")); }), "");
-  EXPECT_NE(refusal([&] { checkImportInput(d.put("in/z.ply", head + "0 0 0\n1 0 0\n0 1 0\n0\n")); }).find("no vertex"),
+  auto import = [&](const std::string& name, const std::string& text) {
+    return refusal([&] { importMesh(d.put("in/" + name, text)); });
+  };
+  EXPECT_EQ(import("ok.ply", head + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), "");
+  EXPECT_NE(import("z.ply", head + "0 0 0\n1 0 0\n0 1 0\n0\n").find("face 0 has 0 vertices"), std::string::npos);
+  EXPECT_NE(import("t.ply", head + "0 0 0\n1 0 0\n0 1 0\n3 0 1\n").find("PLY face 0 (line 4): fewer values"),
             std::string::npos);
-  EXPECT_NE(refusal([&] { checkImportInput(d.put("in/t.ply", head + "0 0 0\n1 0 0\n0 1 0\n3 0 1\n")); }).find("fewer values"),
+  EXPECT_NE(import("s.ply", head + "0 0 0\n1 0 0\n").find("declares 3 vertex elements"), std::string::npos);
+  EXPECT_NE(import("r.ply", head + "0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n").find("face 0 refers to vertex"), std::string::npos);
+  EXPECT_NE(import("n.ply", head + "0 0 0\n1 x 0\n0 1 0\n3 0 1 2\n").find("'x' is not a number"), std::string::npos);
+  EXPECT_NE(import("m.ply", head + "0 0 0\n1 0\n0 1 0 0\n3 0 1 2\n").find("PLY vertex 1 (line 2): fewer values"),
             std::string::npos);
-  EXPECT_NE(refusal([&] { checkImportInput(d.put("in/s.ply", head + "0 0 0\n1 0 0\n")); }).find("PLY"), std::string::npos);
-  EXPECT_NE(refusal([&] { checkImportInput(d.put("in/r.ply", head + "0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n")); }).find("out of range"),
-            std::string::npos);
-  EXPECT_NE(refusal([&] { checkImportInput(d.put("in/n.ply", head + "0 0 0\n1 x 0\n0 1 0\n3 0 1 2\n")); }).find("not a number"),
-            std::string::npos);
-  EXPECT_NE(refusal([&] { checkImportInput(d.put("in/m.ply", head + "0 0 0\n1 0\n0 1 0 0\n3 0 1 2\n")); }).find("vertex 1"),
-            std::string::npos);
-  EXPECT_NE(refusal([&] { checkImportInput(d.put("in/e.ply", head + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2 7\n")); }).find("more values"),
+  EXPECT_NE(import("e.ply", head + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2 7\n").find("PLY face 0 (line 4): more values"),
             std::string::npos);
   std::string huge = head;
   huge.replace(huge.find("vertex 3"), 8, "vertex 18446744073709551615");
-  EXPECT_NE(refusal([&] { checkImportInput(d.put("in/h.ply", huge + "0 0 0\n")); }).find("PLY"), std::string::npos);
+  EXPECT_NE(import("h.ply", huge + "0 0 0\n"), "");
   // Binary: a face count of zero in a little-endian list.
   std::string bin = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                     "property float z\nelement face 2\nproperty list uchar int vertex_indices\nend_header\n";
   bin += std::string(36, '\0');
   bin += std::string("\x03", 1) + std::string(12, '\0') + std::string("\x00", 1);
-  EXPECT_NE(refusal([&] { checkImportInput(d.put("in/b.ply", bin)); }).find("PLY face 1 has no vertex"), std::string::npos);
-  EXPECT_NE(refusal([&] { checkImportInput(d.put("in/h.off", "OFF\n# c\n1000000 1 0\n0 0 0\n")); }).find("OFF header"),
+  EXPECT_NE(import("b.ply", bin).find("face 1 has 0 vertices"), std::string::npos);
+  EXPECT_NE(import("h.off", "OFF\n# c\n1000000 1 0\n0 0 0\n").find("declares 1000000 vertices"), std::string::npos);
+  EXPECT_NE(import("k.off", "1000000 1 0\n0 0 0\n").find("declares 1000000 vertices"), std::string::npos);
+  EXPECT_NE(import("f.off", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n0\n").find("face 1 has 0 vertices"),
             std::string::npos);
-  EXPECT_NE(refusal([&] { checkImportInput(d.put("in/k.off", "1000000 1 0\n0 0 0\n")); }).find("OFF header"), std::string::npos);
-  EXPECT_EQ(refusal([&] { checkImportInput(d.put("in/ok.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")); }), "");
-}
-
-TEST(ImportGuard, ObjMaterialLibraries) {
-  Dir d;
-  EXPECT_EQ(refusal([&] { checkImportInput(d.put("in/a.obj", "mtllib a.mtl\nv 0 0 0\n")); }), "");
-  for (const char* lib : {"../x.mtl", "/etc/shadow", "a.mtl ../../etc/shadow"})
-    EXPECT_NE(refusal([&] { checkImportInput(d.put("in/b.obj", std::string("  mtllib ") + lib + "\r\nv 0 0 0\n")); })
-                  .find("mtllib"),
-              std::string::npos)
-        << lib;
+  EXPECT_EQ(import("ok.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), "");
+  // OBJ's reader opens no material library, so no mtllib reference is refused or followed (the
+  // sentinel check: Hardening.ObjMaterialLibraryOutsideTheFolderIsNeverOpened).
+  EXPECT_EQ(import("a.obj", "mtllib ../../x.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"), "");
 }
 
 TEST(ImportGuard, SizeLimit) {
