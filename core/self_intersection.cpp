@@ -262,6 +262,7 @@ class Finder {
 public:
   Finder(const TriangleMesh& m, double tolerance) : m_(m), tolerance_(tolerance) {
     const int nt = int(m.triangles.size());
+    budget_ = 256 * (long long)nt + 10'000'000;
     // Vertices at the same position are one vertex for the sharing rules: sort by position,
     // each run of equal positions maps to its first vertex.
     std::vector<int> byPos(m.positions.size());
@@ -602,6 +603,10 @@ private:
 
   void leafPair(int s, int t, Found& f) {
     if (sharesAny(s, t) || !boxes_[size_t(s)].overlaps(boxes_[size_t(t)])) return;
+    if (work_.fetch_add(1, std::memory_order_relaxed) > budget_) {
+      aborted_.store(true, std::memory_order_relaxed);
+      return;
+    }
     const Box &bs = boxes_[size_t(s)], &bt = boxes_[size_t(t)];
     if ((loose_[size_t(s)] && !meetsBox(s, bt)) || (loose_[size_t(t)] && !meetsBox(t, bs))) return;
     consider(s, t, f);
@@ -619,7 +624,7 @@ private:
     parallelItems(tasks.size(), 1, found.size(), [&](size_t th, size_t i) {
       std::vector<Task>& stack = stacks[th];
       stack.assign(1, tasks[i]);
-      while (!stack.empty()) {
+      while (!stack.empty() && !aborted_.load(std::memory_order_relaxed)) {
         const Task t = stack.back();
         stack.pop_back();
         step(t, stack, &found[th]);
@@ -704,6 +709,17 @@ private:
   const TriangleMesh& m_;
   double tolerance_ = 0, slack_ = 0;
   std::atomic<std::uint64_t> best_{~std::uint64_t(0)};  // smallest intersecting pair found so far
+  // Pairs sharing nothing whose boxes overlap, tested so far, and the most that are: long
+  // parallel slabs across their boxes' diagonals (the flanks of a gear with 60 000 needle-thin
+  // teeth) still overlap pairwise in any box hierarchy.
+  std::atomic<long long> work_{0};
+  std::atomic<bool> aborted_{false};
+  long long budget_ = 0;
+
+public:
+  bool complete() const { return !aborted_.load(); }
+
+private:
   std::vector<int> canon_, order_;
   std::vector<std::array<int, 3>> corners_;  // each triangle's corners as canonical vertex ids
   std::vector<Box> boxes_;
@@ -713,8 +729,11 @@ private:
 
 }  // namespace
 
-std::optional<SelfIntersection> findSelfIntersection(const TriangleMesh& mesh, double tolerance) {
-  return Finder(mesh, tolerance).run();
+std::optional<SelfIntersection> findSelfIntersection(const TriangleMesh& mesh, double tolerance, bool* complete) {
+  Finder f(mesh, tolerance);
+  auto hit = f.run();
+  if (complete) *complete = f.complete();
+  return hit;
 }
 
 void requireNoSelfIntersection(const TriangleMesh& mesh, const std::string& source, double tolerance,

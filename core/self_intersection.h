@@ -25,14 +25,19 @@ struct SelfIntersection {
 // The search is complete: pairs sharing a vertex are found around that vertex (the arcs they
 // project to on a sphere about it), pairs sharing nothing in a bounding-volume hierarchy of the
 // triangles; neither degrades on fans of long triangles from one vertex (a gear's caps).
-// O(n log n) for the usual meshes, on every hardware thread. With a `tolerance` (file units) a
+// O(n log n) for the usual meshes, on every hardware thread. One case is not solved: long
+// triangles lying diagonally across their boxes in parallel slabs (the flanks of a gear of 60 000
+// needle-thin teeth) overlap pairwise in any box hierarchy; after 256 such pair tests a triangle
+// (+ 10⁷) the search stops, and `complete` says false (a pair may have gone unseen). With a `tolerance` (file units) a
 // pair counts only when each triangle reaches through the other's plane by more than it:
 // crossings within the input's rounding (a vertex that lies on a face in the file, moved a hair
 // across by float32 rounding far from the origin) are contact, not intersection.
-std::optional<SelfIntersection> findSelfIntersection(const TriangleMesh& mesh, double tolerance = 0);
+std::optional<SelfIntersection> findSelfIntersection(const TriangleMesh& mesh, double tolerance = 0,
+                                                     bool* complete = nullptr);
 
 // Throws dg::Error(source, "the surface intersects itself at (x, y, z) ...") when
 // findSelfIntersection finds a pair, the message ending with `hint` (roundingHint, core/precision.h).
+// A search that stopped early (see above) and found nothing passes.
 void requireNoSelfIntersection(const TriangleMesh& mesh, const std::string& source, double tolerance = 0,
                                const std::string& hint = {});
 

@@ -183,7 +183,9 @@ TEST(SelfIntersection, MillionTriangleSphere) {
   const TriangleMesh m = sphere(500, 1000);  // ~1 M triangles
 #endif
   const auto t0 = std::chrono::steady_clock::now();
-  EXPECT_FALSE(findSelfIntersection(m));
+  bool complete = false;
+  EXPECT_FALSE(findSelfIntersection(m, 0, &complete));
+  EXPECT_TRUE(complete);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("self-intersection test of %zu triangles: %.3f s\n", m.triangles.size(), s);
 }
@@ -215,7 +217,9 @@ TEST(SelfIntersection, FansOfLongTriangles) {
   const int n = 10000;
   const TriangleMesh cone = fanCone(n, 50, 100);
   auto t0 = std::chrono::steady_clock::now();
-  EXPECT_FALSE(findSelfIntersection(cone));
+  bool complete = false;
+  EXPECT_FALSE(findSelfIntersection(cone, 0, &complete));
+  EXPECT_TRUE(complete);  // no budget reached on fans
   std::printf("fan cone of %zu triangles: %.3f s\n", cone.triangles.size(),
               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   // A rim vertex moved on along the rim past its two neighbours: its fan triangles fold over
