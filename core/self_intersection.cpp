@@ -262,7 +262,7 @@ class Finder {
 public:
   Finder(const TriangleMesh& m, double tolerance) : m_(m), tolerance_(tolerance) {
     const int nt = int(m.triangles.size());
-    budget_ = 256 * (long long)nt + 10'000'000;
+    budget_ = 32 * (long long)nt + 10'000'000;
     // Vertices at the same position are one vertex for the sharing rules: sort by position,
     // each run of equal positions maps to its first vertex.
     std::vector<int> byPos(m.positions.size());

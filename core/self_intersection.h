@@ -27,7 +27,7 @@ struct SelfIntersection {
 // triangles; neither degrades on fans of long triangles from one vertex (a gear's caps).
 // O(n log n) for the usual meshes, on every hardware thread. One case is not solved: long
 // triangles lying diagonally across their boxes in parallel slabs (the flanks of a gear of 60 000
-// needle-thin teeth) overlap pairwise in any box hierarchy; after 256 such pair tests a triangle
+// needle-thin teeth) overlap pairwise in any box hierarchy; after 32 such pair tests a triangle
 // (+ 10⁷) the search stops, and `complete` says false (a pair may have gone unseen). With a `tolerance` (file units) a
 // pair counts only when each triangle reaches through the other's plane by more than it:
 // crossings within the input's rounding (a vertex that lies on a face in the file, moved a hair
