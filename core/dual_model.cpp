@@ -167,20 +167,15 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
       char buf[200];
       std::snprintf(buf, sizeof buf, "a face plane passes within %.3g file units of the chosen origin (needs %.3g)",
                     c, clearance);
-      throw Error(loaded.source, buf);
+      throw Error(loaded.source, buf + roundingHint(options.tolerances, tol, model.precision));
     }
   } else if (minPlaneClearance(plane, centroid) < clearance) {
     const std::optional<Vec3> clear = clearOrigin(plane, centroid, hull_file, clearance, diag);
     if (!clear) {
-      if (tol.plane_clearance > options.tolerances.plane_clearance) {
-        char buf[300];
-        std::snprintf(buf, sizeof buf,
-                      "too coarse for the part's size: no origin near the centroid keeps every face plane "
-                      "clear by %.2g, the distance its %s coordinates resolve (%.2g)",
-                      clearance, model.precision.encoding.c_str(), model.precision.quantization);
-        throw Error(loaded.source, buf);
-      }
-      throw Error(loaded.source, "no origin near the centroid keeps every face plane clear");
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "no origin near the centroid keeps every face plane clear by %.3g file units",
+                    clearance);
+      throw Error(loaded.source, buf + roundingHint(options.tolerances, tol, model.precision));
     }
     origin = *clear;
   }
@@ -198,15 +193,9 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
                                      " does not exist (faces 0.." + std::to_string(nf - 1) + ")");
     rest = hullFacetOfFace(hull_file, options.rest_face);
     if (rest < 0) {
-      std::string hint;
-      if (tolerancesRaised(options.tolerances, tol)) {
-        char buf[200];
-        std::snprintf(buf, sizeof buf, " (its %s coordinates resolve only %.2g here: the file may be too coarse "
-                      "for the part's size)", model.precision.encoding.c_str(), model.precision.quantization);
-        hint = buf;
-      }
       throw Error(loaded.source, "face " + std::to_string(options.rest_face) +
-                                     " is not on the convex hull, so the object cannot rest on it" + hint);
+                                     " is not on the convex hull, so the object cannot rest on it" +
+                                     roundingHint(options.tolerances, tol, model.precision));
     }
   } else {
     rest = stableRestFacet(hull_file, centroid, off_tol);

@@ -123,15 +123,7 @@ double signedVolume(const TriangleMesh& mesh) {
 }
 
 TriangleMesh importMesh(const std::string& path) {
-  checkImportInput(path);  // size, declared counts, glTF depth and references, before assimp
-  std::error_code ec;
-  const fs::file_status st = fs::status(path, ec);
-  if (ec || !fs::exists(st)) throw Error(path, "no such file");
-  if (fs::is_directory(st)) throw Error(path, "is a directory, not a mesh file");
-  if (!fs::is_regular_file(st)) throw Error(path, "not a regular file");
-  const auto size = fs::file_size(path, ec);
-  if (ec) throw Error(path, "cannot read the file size: " + ec.message());
-  if (size == 0) throw Error(path, "empty file");
+  checkImportInput(path);  // a regular file of bounded size; glTF depth and references, before assimp
 
   const std::string ext = lower(fs::path(path).extension().string());
   const std::string bare = ext.empty() ? std::string{} : ext.substr(1);
@@ -255,8 +247,9 @@ LoadedMesh prepareMesh(const TriangleMesh& raw, const std::string& source,
   const TriangleMesh& m = result.mesh;
   // The dual model assumes a simple polyhedron; crossings within the contact tolerance (never
   // below the input's rounding, core/precision.h) are contact.
-  result.self_intersection_checked = requireNoSelfIntersection(
-      m, source, effectiveTolerances(Tolerances{.weld = options.weld}, diag, raw.precision).on_plane * diag);
+  const Tolerances asked{.weld = options.weld}, used = effectiveTolerances(asked, diag, raw.precision);
+  result.self_intersection_checked =
+      requireNoSelfIntersection(m, source, used.on_plane * diag, roundingHint(asked, used, raw.precision));
   return result;
 }
 
