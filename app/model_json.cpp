@@ -217,6 +217,7 @@ public:
     key("id", indent, true), integer((long long)i);
     key("position", indent, false), vec(m.vertices[i].position, indent + 1);
     key("faces", indent, false), ints(m.vertices[i].faces, indent + 1);
+    if (!m.vertices[i].name.empty()) key("name", indent, false), string(m.vertices[i].name);  // as vertexJson
     close('}', indent);
   }
   void edge(const Edge& e, int indent) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <sstream>
 
 #include "app/gripper_io.h"
@@ -338,7 +339,7 @@ Json planJson(const PlanReportInput& in, bool with_rejected) {
     Json rj = Json::array();
     for (const Rejection& x : r.rejected) {
       const PairResult& p = r.pairs[x.pair];
-      const GraspPose pose = graspPoseFor(m, p.fi, p.fj, p.points[x.point], x.roll_deg * M_PI / 180.0);
+      const GraspPose pose = graspPoseFor(m, p.fi, p.fj, p.points[x.point], x.roll_deg * std::numbers::pi / 180.0);
       const FramedGrasp f = framed(in, pose);
       rj.push_back(Json{{"faces", {p.fi, p.fj}},
                         {"pair", x.pair},

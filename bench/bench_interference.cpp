@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <numbers>
 #include <random>
 #include <unordered_map>
 
@@ -95,7 +96,7 @@ Row run(const std::string& name, const DualModel& M, int poses) {
     const Vec3 q(U(rng), U(rng), U(rng));
     p.center = lo + (q * 1.2 - Vec3::Constant(0.1)).cwiseProduct(hi - lo);
     p.axis = Vec3(U(rng) - 0.5, U(rng) - 0.5, U(rng) - 0.5).normalized();
-    p.roll = 2 * M_PI * U(rng);
+    p.roll = 2 * std::numbers::pi * U(rng);
     p.width = g.min_opening + U(rng) * (g.max_opening - g.min_opening);
   }
   std::vector<char> mine(poses), fcl_hit(poses);

@@ -7,6 +7,7 @@
 //  * BM_ProcessStl/T: the same spheres written as binary STL.
 //  * BM_ProcessCorpus: the same for corpus meshes (skipped when the corpus is absent).
 #include <benchmark/benchmark.h>
+#include <numbers>
 #include <unistd.h>
 
 #include <chrono>
@@ -37,7 +38,7 @@ TriangleMesh sphere(int triangles) {
   m.positions.push_back(Vec3(0, 50, 0));
   for (int r = 1; r < rings; ++r)
     for (int s = 0; s < segs; ++s) {
-      double th = M_PI * r / rings, ph = 2 * M_PI * s / segs;
+      double th = std::numbers::pi * r / rings, ph = 2 * std::numbers::pi * s / segs;
       m.positions.push_back(50 * Vec3(std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph)));
     }
   m.positions.push_back(Vec3(0, -50, 0));

@@ -13,6 +13,7 @@
 // orbit and pick frames are timed: the UI must stay interactive.
 //
 //   bench_viewer [--frames N] [--size WxH] [--keep]
+#include <numbers>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -43,7 +44,7 @@ namespace {
 // case for both views; without it the quads are planar faces with parallel opposites.
 void writeSphereStl(const std::string& path, int nu, int nv, double wobble = 0.002) {
   auto point = [&](int i, int j) {
-    const double th = M_PI * j / nv, ph = 2 * M_PI * i / nu;
+    const double th = std::numbers::pi * j / nv, ph = 2 * std::numbers::pi * i / nu;
     const double r = 50.0 * (1 + wobble * std::sin(7 * ph) * std::sin(5 * th));
     return std::array<double, 3>{r * std::sin(th) * std::cos(ph), r * std::cos(th), r * std::sin(th) * std::sin(ph)};
   };

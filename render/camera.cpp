@@ -2,11 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace dg::render {
 
 namespace {
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kTurntableDegPerPixel = 0.4;
 constexpr double kBallRadius = 0.45;  // × min(view width, height)
 

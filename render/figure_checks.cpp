@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <set>
 #include <string>
 #include <vector>
@@ -75,7 +76,7 @@ Image figPalm(Inputs& in) {
   for (const Rejection& r : p.rejected) {
     if (r.verdict.reason != Reason::palm) continue;
     const PairResult& pr = p.pairs[size_t(r.pair)];
-    const GraspPose pose = graspPoseFor(m, pr.fi, pr.fj, pr.points[size_t(r.point)], r.roll_deg * M_PI / 180);
+    const GraspPose pose = graspPoseFor(m, pr.fi, pr.fj, pr.points[size_t(r.point)], r.roll_deg * std::numbers::pi / 180);
     const size_t n = verticesBeyond(m, palmPlane(l.gripper, pose).second).size();
     if (n >= 1 && n < fewest) fewest = n, rej = &r;
   }
@@ -228,7 +229,7 @@ Image figRollSweep(Inputs& in) {
     for (int q = 0; q < int(pr.points.size()); ++q) {
       std::set<Reason> kinds;
       for (int r = 0; r < kRolls; ++r) {
-        const GraspPose pose = graspPoseFor(m, pr.fi, pr.fj, pr.points[size_t(q)], rollDegrees(r, kRolls) * M_PI / 180);
+        const GraspPose pose = graspPoseFor(m, pr.fi, pr.fj, pr.points[size_t(q)], rollDegrees(r, kRolls) * std::numbers::pi / 180);
         kinds.insert(checker.checkPose(pose, pr.fi, pr.fj).reason);
       }
       if (int(kinds.size()) > best_kinds) best_kinds = int(kinds.size()), best_pair = k, best_point = q;
@@ -265,7 +266,7 @@ Image figRollSweep(Inputs& in) {
                              r / 3 == 1 ? kHeight - top - th : th);
     // Looking roughly along the grasp axis shows the roll as a turn in the picture.
     const Vec3 ax = po.pose ? po.pose->axis : Vec3::UnitZ();
-    const double az = std::atan2(ax.x(), ax.z()) * 180 / M_PI + 25;
+    const double az = std::atan2(ax.x(), ax.z()) * 180 / std::numbers::pi + 25;
     radius = std::max(radius, s.radius);
     panels.push_back(panel(s, vp, {{az, 20}, 1.25, 0.0, 0.16}));
   }

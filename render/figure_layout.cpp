@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <numbers>
 
 #include "core/error.h"
 #include "render/text_layout.h"
@@ -75,7 +76,7 @@ Camera planarCamera(const Vec2& lo, const Vec2& hi, double aspect) {
   const Vec2 mid = 0.5 * (lo + hi);
   const double half_h = std::max({0.5 * (hi.y() - lo.y()), 0.5 * (hi.x() - lo.x()) / std::max(aspect, 1e-3), 1e-12});
   c.target = Vec3(mid.x(), mid.y(), 0);
-  c.distance = half_h / std::tan(0.5 * c.fov_y_deg * M_PI / 180.0);
+  c.distance = half_h / std::tan(0.5 * c.fov_y_deg * std::numbers::pi / 180.0);
   c.near_plane = 0.5 * c.distance;
   c.far_plane = 1.5 * c.distance;
   return c;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <set>
 
 #include <Eigen/Geometry>
@@ -94,7 +95,7 @@ bool drawEdge(const DualModel& model, int e, int all_edges_up_to, double feature
   const Edge& edge = model.edges.at(size_t(e));
   const Vec3& a = model.faces.at(size_t(edge.faces[0])).normal;
   const Vec3& b = model.faces.at(size_t(edge.faces[1])).normal;
-  return a.dot(b) <= std::cos(feature_angle_deg * M_PI / 180.0);
+  return a.dot(b) <= std::cos(feature_angle_deg * std::numbers::pi / 180.0);
 }
 
 Vec3 faceAnchor(const DualModel& model, int f) {
@@ -533,7 +534,7 @@ Scene buildDualScene(const DualModel& m, const Overlay& ov, const DualSceneOptio
     size_t polar_edges = 0;
     for (const auto& pf : faces) polar_edges += pf.size();
     const bool all = polar_edges / 2 <= size_t(o.all_edges_up_to);
-    const double cos_feature = std::cos(o.feature_angle_deg * M_PI / 180.0);
+    const double cos_feature = std::cos(o.feature_angle_deg * std::numbers::pi / 180.0);
     size_t fan_vertices = 0;
     for (const auto& pf : faces) fan_vertices += pf.size() > 2 ? 3 * (pf.size() - 2) : 0;
     s.translucent.reserve(s.translucent.size() + fan_vertices);

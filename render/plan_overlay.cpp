@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "core/error.h"
 #include "core/gripper.h"
@@ -137,7 +138,7 @@ std::optional<GraspPose> choicePose(const DualModel& m, const PlanResult& plan, 
   if (const auto problem = checkPlanChoice(plan, c)) throw Error("pose", problem->text);
   const PairResult& pr = plan.pairs[size_t(c.pair)];
   if (pr.points.empty()) return std::nullopt;
-  return graspPoseFor(m, pr.fi, pr.fj, pr.points[size_t(c.point)], c.roll_deg * M_PI / 180.0);
+  return graspPoseFor(m, pr.fi, pr.fj, pr.points[size_t(c.point)], c.roll_deg * std::numbers::pi / 180.0);
 }
 
 PlanOverlay planOverlay(const DualModel& m, const PlanResult& plan, const GripperParams& g, const PlanOverlayChoice& c,

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <ctime>
 #include <map>
+#include <numbers>
 #include <string>
 
 #include "core/error.h"
@@ -74,7 +75,7 @@ void appendSegment(std::vector<UiVertex>& out, const Vec2& a, const Vec2& b, flo
 void appendDisc(std::vector<UiVertex>& out, float cx, float cy, float r, const Color& c) {
   const int n = 20;
   for (int i = 0; i < n; ++i) {
-    float a0 = float(2 * M_PI * i / n), a1 = float(2 * M_PI * (i + 1) / n);
+    float a0 = float(2 * std::numbers::pi * i / n), a1 = float(2 * std::numbers::pi * (i + 1) / n);
     UiVertex o{cx, cy, {c[0], c[1], c[2], c[3]}};
     UiVertex p{cx + r * std::cos(a0), cy + r * std::sin(a0), {c[0], c[1], c[2], c[3]}};
     UiVertex q{cx + r * std::cos(a1), cy + r * std::sin(a1), {c[0], c[1], c[2], c[3]}};

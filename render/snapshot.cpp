@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <future>
+#include <numbers>
 
 #include "core/error.h"
 
@@ -121,7 +122,7 @@ Snapshot renderSnapshot(Renderer& renderer, const SnapshotScenes& scenes, const 
       // Below 320 pixels a view has no margin to give: the legend stays where it covers least.
       if (std::min(d.viewport.width, d.viewport.height) < kMinViewForLegendMargin) continue;
       const double W = d.viewport.width, H = d.viewport.height, m = 4;
-      const double half_h = d.camera.distance * std::tan(0.5 * d.camera.fov_y_deg * M_PI / 180.0);
+      const double half_h = d.camera.distance * std::tan(0.5 * d.camera.fov_y_deg * std::numbers::pi / 180.0);
       // The circle that holds the scene (pixels; scenes are fitted about the origin), its centre.
       const double R = 1.04 * d.scene->radius / half_h * 0.5 * H;
       Vec2 c;

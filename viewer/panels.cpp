@@ -2,6 +2,7 @@
 // right), the menu bar, the help overlay and the view captions and tooltips.
 #include <imgui.h>
 #include <imgui_stdlib.h>
+#include <numbers>
 
 #include <algorithm>
 #include <cmath>
@@ -527,7 +528,7 @@ void Viewer::drawRollDiagram() {
   std::map<Reason, int> seen;
   for (int k = 0; k < n; ++k) {
     // Roll 0 (approach from above) at the top, increasing clockwise.
-    const float a0 = float(2 * M_PI * (k - 0.5) / n - M_PI / 2), a1 = float(2 * M_PI * (k + 0.5) / n - M_PI / 2);
+    const float a0 = float(2 * std::numbers::pi * (k - 0.5) / n - std::numbers::pi / 2), a1 = float(2 * std::numbers::pi * (k + 0.5) / n - std::numbers::pi / 2);
     dl->PathArcTo(c, r, a0, a1, 6);
     dl->PathArcTo(c, r * 0.55f, a1, a0, 6);
     dl->PathFillConvex(reasonColor(sweep_[size_t(k)].reason));
@@ -535,11 +536,11 @@ void Viewer::drawRollDiagram() {
   }
   // The valid-roll intervals, ends to 0.01°, as dark arcs just outside the ring.
   for (const RollInterval& iv : sweep_intervals_) {
-    const float b0 = float(2 * M_PI * iv.start_deg / 360 - M_PI / 2), b1 = float(2 * M_PI * iv.end_deg / 360 - M_PI / 2);
+    const float b0 = float(2 * std::numbers::pi * iv.start_deg / 360 - std::numbers::pi / 2), b1 = float(2 * std::numbers::pi * iv.end_deg / 360 - std::numbers::pi / 2);
     dl->PathArcTo(c, r * 1.08f, b0, b1, std::max(8, int(iv.length() / 4)));
     dl->PathStroke(IM_COL32(20, 110, 40, 255), 0, 3.0f * ui_scale_);
   }
-  const float a = float(2 * M_PI * step_.roll / n - M_PI / 2);
+  const float a = float(2 * std::numbers::pi * step_.roll / n - std::numbers::pi / 2);
   dl->AddLine(c, ImVec2(c.x + std::cos(a) * r * 1.1f, c.y + std::sin(a) * r * 1.1f), IM_COL32(0, 0, 0, 255), 2.5f * ui_scale_);
   ImGui::Dummy(ImVec2(2 * r + 12, 2 * r + 12));
   ImGui::SameLine();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "viewer/linking.h"
 #include "viewer/numbers.h"
@@ -88,7 +89,7 @@ PoseReport evaluatePose(const DualModel& m, const PlanResult& result, const Pose
   auto& c = rep.criteria;
   c[0].passed = p.verdict.suitable;
   c[0].text = p.verdict.suitable
-                  ? "parallel (" + num(p.verdict.angle * 180 / M_PI, 2) + " deg), facing away, spacing " + num(p.verdict.spacing) +
+                  ? "parallel (" + num(p.verdict.angle * 180 / std::numbers::pi, 2) + " deg), facing away, spacing " + num(p.verdict.spacing) +
                         " (FPO_" + pairSetName(p.set) + ")"
                   : std::string("not suitable: ") + reasonName(p.verdict.reason);
   c[1].passed = !p.overlap.pieces.empty() && p.overlap.area > 0;
@@ -102,7 +103,7 @@ PoseReport evaluatePose(const DualModel& m, const PlanResult& result, const Pose
   rep.have = true;
   const int rolls = std::max(1, options.rolls);
   rep.roll_deg = rollDegrees(wrap(step.roll, rolls), rolls);
-  rep.pose = graspPoseFor(m, p.fi, p.fj, p.points[size_t(step.point)], rep.roll_deg * M_PI / 180.0);
+  rep.pose = graspPoseFor(m, p.fi, p.fj, p.points[size_t(step.point)], rep.roll_deg * std::numbers::pi / 180.0);
   // Criterion 3: pads on their faces (3a) and no other contact (3b), each checked.
   const auto frac = checker.padFractions(rep.pose, p.fi, p.fj);
   const double need = options.validity.pad_fraction;
@@ -152,7 +153,7 @@ std::vector<PoseVerdict> rollSweep(const DualModel& m, const PlanResult& result,
   const int rolls = std::max(1, options.rolls);
   out.reserve(size_t(rolls));
   for (int r = 0; r < rolls; ++r) {
-    GraspPose pose = graspPoseFor(m, p.fi, p.fj, p.points[size_t(step.point)], rollDegrees(r, rolls) * M_PI / 180.0);
+    GraspPose pose = graspPoseFor(m, p.fi, p.fj, p.points[size_t(step.point)], rollDegrees(r, rolls) * std::numbers::pi / 180.0);
     out.push_back(checker.checkPose(pose, p.fi, p.fj));
   }
   return out;

@@ -5,9 +5,10 @@
 #include "render/gl.h"  // before GLFW: the GL loader's header must come first
 
 #include <GLFW/glfw3.h>
-#include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+#include <numbers>
 #include <unistd.h>
 
 #include <algorithm>
@@ -521,7 +522,7 @@ void Viewer::onScroll(double dy) {
   const render::Camera c = camera(v);
   const auto& r = views_[size_t(v)].rect;
   const double k = std::pow(1.15, dy);
-  const double tan_half = std::tan(0.5 * c.fov_y_deg * M_PI / 180.0);
+  const double tan_half = std::tan(0.5 * c.fov_y_deg * std::numbers::pi / 180.0);
   const double px = (2 * (x - r[0]) / r[2] - 1) * tan_half * (r[2] / r[3]);
   const double py = (1 - 2 * (y - r[1]) / r[3]) * tan_half;
   const Eigen::Matrix4f V = c.view();
@@ -572,7 +573,7 @@ void Viewer::handleMouse() {
     } else {  // pan this view
       const render::Camera c = camera(drag_view_);
       const auto& r = views_[size_t(drag_view_)].rect;
-      const double per_px = 2 * c.distance * std::tan(0.5 * c.fov_y_deg * M_PI / 180.0) / r[3];
+      const double per_px = 2 * c.distance * std::tan(0.5 * c.fov_y_deg * std::numbers::pi / 180.0) / r[3];
       const Eigen::Matrix4f V = c.view();
       const Vec3 rt = V.block<1, 3>(0, 0).transpose().cast<double>(), up = V.block<1, 3>(1, 0).transpose().cast<double>();
       views_[size_t(drag_view_)].target += per_px * (-dx * rt + dy * up);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <numbers>
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -328,7 +329,7 @@ TEST(Hardening, SelfIntersectingSolidsAreRefused) {
   std::string star;
   for (int z = 0; z < 2; ++z)
     for (int i = 0; i < 5; ++i)
-      star += "v " + std::to_string(std::cos(4 * M_PI * i / 5)) + " " + std::to_string(std::sin(4 * M_PI * i / 5)) + " " +
+      star += "v " + std::to_string(std::cos(4 * std::numbers::pi * i / 5)) + " " + std::to_string(std::sin(4 * std::numbers::pi * i / 5)) + " " +
               std::to_string(z) + "\n";
   for (int i = 1; i < 4; ++i) star += "f 1 " + std::to_string(i + 2) + " " + std::to_string(i + 1) + "\n";
   for (int i = 1; i < 4; ++i) star += "f 6 " + std::to_string(i + 6) + " " + std::to_string(i + 7) + "\n";

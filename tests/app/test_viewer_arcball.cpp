@@ -2,6 +2,7 @@
 // the image, its reverse brings it back, the turntable keeps the world's y axis vertical on
 // screen while the arcball rolls it, and the mode persists in the settings file.
 #include <cmath>
+#include <numbers>
 
 #include "viewer_window.h"
 
@@ -23,7 +24,7 @@ double yAxisTilt(const Ids& ids) {
   double sxx = 0, syy = 0, sxy = 0;
   for (auto [x, y] : px) sxx += (x - mx) * (x - mx), syy += (y - my) * (y - my), sxy += (x - mx) * (y - my);
   const double dir = 0.5 * std::atan2(2 * sxy, sxx - syy);  // principal axis angle from +x
-  return std::abs(std::abs(dir) - M_PI / 2) * 180 / M_PI;
+  return std::abs(std::abs(dir) - std::numbers::pi / 2) * 180 / std::numbers::pi;
 }
 
 long differing(const Ids& a, const Ids& b) {

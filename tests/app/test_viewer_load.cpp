@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <numbers>
 #include <sstream>
 
 #include "core/mesh.h"
@@ -21,7 +22,7 @@ const std::string kCube = kAssets + "cube.obj";                   // 6 faces
 // triangles their own face, so building the model takes a while (seconds for ~10⁵ triangles).
 void writeSphereStl(const std::string& path, int nu, int nv) {
   auto point = [&](int i, int j) {
-    const double th = M_PI * j / nv, ph = 2 * M_PI * i / nu;
+    const double th = std::numbers::pi * j / nv, ph = 2 * std::numbers::pi * i / nu;
     const double r = 50.0 * (1 + 0.002 * std::sin(7 * ph) * std::sin(5 * th));
     return std::array<float, 3>{float(r * std::sin(th) * std::cos(ph)), float(r * std::cos(th)), float(r * std::sin(th) * std::sin(ph))};
   };

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <numbers>
 #include <random>
 #include <set>
 
@@ -184,7 +185,7 @@ TEST(Hull, DualCharacterisationMatchesQhull) {
     std::vector<Vec2> outline;
     const int n = 5 + trial % 9;
     for (int i = 0; i < n; ++i) {
-      double a = 2 * M_PI * (i + 0.3 * u(rng)) / n, r = 5 + 5 * u(rng);
+      double a = 2 * std::numbers::pi * (i + 0.3 * u(rng)) / n, r = 5 + 5 * u(rng);
       outline.push_back({r * std::cos(a), r * std::sin(a)});
     }
     DualModel m = buildDualModel(asLoaded(prismXZ(outline, -2, 3 + u(rng))));
@@ -298,7 +299,7 @@ TEST(Topology, CapsFannedFromOneCentre) {
   TriangleMesh g;
   for (int z = 0; z < 2; ++z)
     for (int i = 0; i < n; ++i) {
-      const double a = 2 * M_PI * (i / 4 + phase[i % 4]) / teeth;
+      const double a = 2 * std::numbers::pi * (i / 4 + phase[i % 4]) / teeth;
       g.positions.emplace_back(radius[i % 4] * std::cos(a), radius[i % 4] * std::sin(a), 20.0 * z);
     }
   g.positions.emplace_back(0, 0, 0);

@@ -7,11 +7,12 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <map>
 #include <new>
+#include <numbers>
 #include <random>
 
 #include <boost/geometry.hpp>
@@ -74,7 +75,7 @@ Ring2 starPolygon(std::mt19937& rng, const Vec2& c, double rmin, double rmax, in
   std::uniform_real_distribution<double> U(0, 1);
   // Sorted angles kept apart so no edge is tiny.
   std::vector<double> ang(n);
-  for (int i = 0; i < n; ++i) ang[i] = (i + 0.25 + 0.5 * U(rng)) * 2 * M_PI / n;
+  for (int i = 0; i < n; ++i) ang[i] = (i + 0.25 + 0.5 * U(rng)) * 2 * std::numbers::pi / n;
   Ring2 r;
   for (double a : ang) {
     const double rad = rmin + (rmax - rmin) * U(rng);
@@ -88,7 +89,7 @@ Ring2 convexPolygon(std::mt19937& rng, int n) {
   Ring2 r;
   const double phase = U(rng);
   for (int i = 0; i < n; ++i) {
-    const double a = (i + phase + 0.3 * U(rng)) * 2 * M_PI / n;
+    const double a = (i + phase + 0.3 * U(rng)) * 2 * std::numbers::pi / n;
     r.push_back(Vec2(1.2 * std::cos(a), 0.8 * std::sin(a)));
   }
   return r;
@@ -324,7 +325,7 @@ Sample sampleFace(std::mt19937& rng, const OracleFace& o, double diag, double pt
       const Vec2 t = (b - a).normalized();
       s.p2 = a + U(rng) * (b - a) + off * Vec2(t.y(), -t.x());
     } else {
-      const double ang = U(rng) * 2 * M_PI;
+      const double ang = U(rng) * 2 * std::numbers::pi;
       s.p2 = a + off * Vec2(std::cos(ang), std::sin(ang));
     }
   }
@@ -412,7 +413,7 @@ TEST(FaceInclusion, FaceRotationPutsTheDualPointOnTheWAxis) {
     EXPECT_NEAR(ra.y(), 0, 1e-14 * a.norm());
     EXPECT_NEAR(ra.z(), a.norm(), 1e-14 * a.norm());
     EXPECT_GE(beta, 0);
-    EXPECT_LE(beta, M_PI);
+    EXPECT_LE(beta, std::numbers::pi);
     if (std::abs(a.x()) > 1e-3) {
       EXPECT_NEAR(std::tan(alpha), a.y() / a.x(), 1e-12 * (1 + std::abs(a.y() / a.x())));  // (6.4.1)
     }

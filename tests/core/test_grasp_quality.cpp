@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "core/dual_model.h"
 #include "core/grasp_quality.h"
@@ -86,7 +87,7 @@ TEST(GraspQuality, BoxObjectDistanceOnTheCube) {
   EXPECT_NEAR(boxObjectDistance(m, unit, I, Vec3(26, 0, 26)), 5 * std::sqrt(2.0), 1e-9);
   // Turned 45° about y, the box's section is the diamond |dx| + |dz| ≤ √2 about (26, 26); its
   // side x + z = 52 − √2 faces the cube's edge (20, 20) at (52 − √2 − 40)/√2 = 6√2 − 1.
-  const Mat3 R = Eigen::AngleAxisd(M_PI / 4, Vec3::UnitY()).toRotationMatrix();
+  const Mat3 R = Eigen::AngleAxisd(std::numbers::pi / 4, Vec3::UnitY()).toRotationMatrix();
   EXPECT_NEAR(boxObjectDistance(m, unit, R, Vec3(26, 0, 26)), 6 * std::sqrt(2.0) - 1, 1e-9);
   // Overlapping: 0.
   EXPECT_EQ(boxObjectDistance(m, unit, I, Vec3(20, 0, 0)), 0.0);

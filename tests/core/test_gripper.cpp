@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include <Eigen/Geometry>
@@ -85,7 +86,7 @@ TEST(Gripper, FrameAndRollConvention) {
     EXPECT_NEAR((R0.col(0) - axis).norm(), 0, 1e-12);
     EXPECT_NEAR((R0.col(1) - R0.col(2).cross(R0.col(0))).norm(), 0, 1e-12);  // y = z × x
     // Roll 0 is the approach nearest to −y among all rolls.
-    for (double roll = 0.1; roll < 2 * M_PI; roll += 0.1)
+    for (double roll = 0.1; roll < 2 * std::numbers::pi; roll += 0.1)
       EXPECT_LE(gripperRotation(axis, roll, Vec3(0, 0, -1)).col(2).dot(-Vec3::UnitY()), R0.col(2).dot(-Vec3::UnitY()) + 1e-12);
     // Roll turns z about x (right-handed).
     const Mat3 R = gripperRotation(axis, 0.7, Vec3(0, 0, -1));

@@ -8,10 +8,11 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <ctime>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <numeric>
 #include <random>
 #include <sstream>
@@ -154,7 +155,7 @@ TriangleMesh torus(int n, int m) {
   t.positions.reserve(static_cast<std::size_t>(n) * m);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < m; ++j) {
-      const double u = 2 * M_PI * i / n, v = 2 * M_PI * j / m;
+      const double u = 2 * std::numbers::pi * i / n, v = 2 * std::numbers::pi * j / m;
       t.positions.emplace_back((30 + 10 * std::cos(v)) * std::cos(u),
                                (30 + 10 * std::cos(v)) * std::sin(u), 10 * std::sin(v));
     }
@@ -571,5 +572,5 @@ TEST(MeshPrepare, LargeMeshPrepares) {
   EXPECT_EQ(l.mesh.triangles.size(), triangles);
   EXPECT_EQ(l.mesh.positions.size(), triangles / 2);  // a torus: V = F/2 (Euler characteristic 0)
   // Polyhedral torus volume approaches 2π²·R·r².
-  EXPECT_NEAR(l.bodies[0].volume, 2 * M_PI * M_PI * 30 * 100, 0.01 * 2 * M_PI * M_PI * 3000);
+  EXPECT_NEAR(l.bodies[0].volume, 2 * std::numbers::pi * std::numbers::pi * 30 * 100, 0.01 * 2 * std::numbers::pi * std::numbers::pi * 3000);
 }

@@ -6,6 +6,7 @@
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <numbers>
 
 #include <chrono>
 #include <cmath>
@@ -73,7 +74,7 @@ TEST(Readers, ObjPolygonsNegativeIndicesAndManyCorners) {
   char buf[128];
   for (int z = 0; z < 2; ++z)
     for (int k = 0; k < n; ++k) {
-      std::snprintf(buf, sizeof buf, "v %.17g %.17g %d\n", std::cos(2 * M_PI * k / n), std::sin(2 * M_PI * k / n), z);
+      std::snprintf(buf, sizeof buf, "v %.17g %.17g %d\n", std::cos(2 * std::numbers::pi * k / n), std::sin(2 * std::numbers::pi * k / n), z);
       text += buf;
     }
   text += "f";
@@ -89,7 +90,7 @@ TEST(Readers, ObjPolygonsNegativeIndicesAndManyCorners) {
   text += "mtllib prism.mtl\nusemtl x\n";  // absent: materials are never read
   const LoadedMesh l = loadMesh(dir.file("prism.obj", text));
   EXPECT_EQ(l.mesh.triangles.size(), size_t(2 * (n - 2) + 2 * n));
-  EXPECT_NEAR(l.bodies[0].volume, 0.5 * n * std::sin(2 * M_PI / n), 1e-12);  // area of the n-gon × 1
+  EXPECT_NEAR(l.bodies[0].volume, 0.5 * n * std::sin(2 * std::numbers::pi / n), 1e-12);  // area of the n-gon × 1
 }
 
 TEST(Readers, NonConvexPolygonIsEarClipped) {

@@ -3,6 +3,7 @@
 // pre-grasp pose along the approach, the pad centres, and the frame a document is written in.
 #include <gtest/gtest.h>
 
+#include <numbers>
 #include <random>
 
 #include <Eigen/Geometry>
@@ -32,7 +33,7 @@ TEST(PoseConvention, QuaternionMatrixRoundTrip) {
   // Half turns about the axes and a diagonal (w = 0), and the identity.
   rotations.push_back(Mat3::Identity());
   for (const Vec3& a : {Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1), Vec3(1, 1, 0).normalized(), Vec3(-1, 2, 3).normalized()})
-    rotations.push_back(Eigen::AngleAxisd(M_PI, a).toRotationMatrix());
+    rotations.push_back(Eigen::AngleAxisd(std::numbers::pi, a).toRotationMatrix());
   for (const Mat3& R : rotations) {
     const auto q = quaternionXyzw(R);
     EXPECT_NEAR(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3], 1.0, 1e-14);
@@ -50,13 +51,13 @@ TEST(PoseConvention, QuaternionMatrixRoundTrip) {
     for (int c = 0; c < 4; ++c) EXPECT_NEAR(q2[c], q[c], 1e-12);
   }
   // A known value: 90° about +z is (0, 0, sin 45°, cos 45°).
-  const auto qz = quaternionXyzw(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitZ()).toRotationMatrix());
+  const auto qz = quaternionXyzw(Eigen::AngleAxisd(std::numbers::pi / 2, Vec3::UnitZ()).toRotationMatrix());
   EXPECT_NEAR(qz[0], 0, 1e-15);
   EXPECT_NEAR(qz[1], 0, 1e-15);
   EXPECT_NEAR(qz[2], std::sqrt(0.5), 1e-15);
   EXPECT_NEAR(qz[3], std::sqrt(0.5), 1e-15);
   // 180° about +x has w = 0 and keeps x positive.
-  const auto qx = quaternionXyzw(Eigen::AngleAxisd(M_PI, Vec3::UnitX()).toRotationMatrix());
+  const auto qx = quaternionXyzw(Eigen::AngleAxisd(std::numbers::pi, Vec3::UnitX()).toRotationMatrix());
   EXPECT_NEAR(qx[0], 1, 1e-15);
   EXPECT_NEAR(qx[3], 0, 1e-15);
 }

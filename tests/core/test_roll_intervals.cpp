@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 
 #include "core/dual_model.h"
 #include "core/planner.h"
@@ -51,7 +52,7 @@ void compareWithDense(const DualModel& m, const PoseChecker& checker, int fi, in
   const double step = 360.0 / N;
   std::vector<bool> dense(N);
   for (int k = 0; k < N; ++k)
-    dense[size_t(k)] = checker.checkPose(graspPoseFor(m, fi, fj, point, (360.0 * k / N) * M_PI / 180.0), fi, fj).valid;
+    dense[size_t(k)] = checker.checkPose(graspPoseFor(m, fi, fj, point, (360.0 * k / N) * std::numbers::pi / 180.0), fi, fj).valid;
   const std::vector<DenseRun> runs = denseRuns(dense);
   ASSERT_EQ(iv.size(), runs.size());
   ASSERT_FALSE(iv.empty());
@@ -68,7 +69,7 @@ void compareWithDense(const DualModel& m, const PoseChecker& checker, int fi, in
     EXPECT_NEAR(iv[k].start_deg, runs[k].start, tol);
     EXPECT_NEAR(iv[k].end_deg, runs[k].end, tol);
     for (double end : {iv[k].start_deg, iv[k].end_deg})
-      EXPECT_TRUE(checker.checkPose(graspPoseFor(m, fi, fj, point, end * M_PI / 180.0), fi, fj).valid) << end;
+      EXPECT_TRUE(checker.checkPose(graspPoseFor(m, fi, fj, point, end * std::numbers::pi / 180.0), fi, fj).valid) << end;
     EXPECT_GT(iv[k].length(), 0);
     EXPECT_LT(iv[k].length(), 360);
   }

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <numbers>
 #include <random>
 
 #include "core/error.h"
@@ -15,7 +16,7 @@ using dg::test::box;
 
 namespace {
 
-TriangleMesh soup(std::vector<Vec3> p, std::vector<std::array<int, 3>> t) { return TriangleMesh{std::move(p), std::move(t)}; }
+TriangleMesh soup(std::vector<Vec3> p, std::vector<std::array<int, 3>> t) { TriangleMesh m; m.positions = std::move(p); m.triangles = std::move(t); return m; }
 
 TriangleMesh merged(TriangleMesh a, const TriangleMesh& b) {
   const int base = int(a.positions.size());
@@ -30,7 +31,7 @@ TriangleMesh sphere(int rings, int segments) {
   m.positions.push_back(Vec3(0, 0, 1));
   for (int r = 1; r < rings; ++r)
     for (int s = 0; s < segments; ++s) {
-      const double th = M_PI * r / rings, ph = 2 * M_PI * s / segments;
+      const double th = std::numbers::pi * r / rings, ph = 2 * std::numbers::pi * s / segments;
       m.positions.push_back(Vec3(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)));
     }
   m.positions.push_back(Vec3(0, 0, -1));
@@ -52,7 +53,7 @@ TriangleMesh starPrism() {
   const int n = 5;
   for (int z = 0; z < 2; ++z)
     for (int i = 0; i < n; ++i) {
-      const double a = 2 * M_PI * (2 * i) / n;
+      const double a = 2 * std::numbers::pi * (2 * i) / n;
       m.positions.push_back(Vec3(std::cos(a), std::sin(a), z));
     }
   for (int i = 1; i + 1 < n; ++i) {
@@ -74,7 +75,7 @@ TriangleMesh fanCone(int n, double radius, double height) {
   TriangleMesh m;
   m.positions = {Vec3(0, 0, height), Vec3(0, 0, 0)};
   for (int i = 0; i < n; ++i) {
-    const double a = 2 * M_PI * i / n;
+    const double a = 2 * std::numbers::pi * i / n;
     m.positions.push_back(Vec3(radius * std::cos(a), radius * std::sin(a), 0));
   }
   for (int i = 0; i < n; ++i) {
@@ -192,22 +193,20 @@ TEST(SelfIntersection, MillionTriangleSphere) {
 
 // Cost against the import on the biggest corpus meshes, printed (no bound: timings on a shared
 // machine, and under sanitizers, vary too much to assert on).
-TEST(SelfIntersection, CostAgainstImportOnTheCorpus) {
+// Real solids of the corpus are simple polyhedra: the search finds no crossing and completes
+// (its cost against the import is in `dualgrasp bench model`, docs/BENCHMARKS.md).
+TEST(SelfIntersection, CorpusSolidsDoNotIntersectThemselves) {
   const std::string corpus = DUALGRASP_CORPUS_DIR;
   if (!std::filesystem::exists(corpus)) GTEST_SKIP() << "no corpus at " << corpus;
-  using clock = std::chrono::steady_clock;
-  for (const char* f : {"trimesh/ADIS16480.STL", "common-3d-test-models/rocker-arm.obj", "trimesh/bunny.ply",
-                        "trimesh/box.STL", "libigl-tutorial-data/fandisk.off"}) {
+  for (const char* f : {"trimesh/ADIS16480.STL", "common-3d-test-models/rocker-arm.obj", "trimesh/featuretype.STL",
+                        "trimesh/box.STL", "libigl-tutorial-data/fandisk.off", "trimesh/idler_riser.STL"}) {
     const std::string path = corpus + "/" + f;
     if (!std::filesystem::exists(path)) continue;
-    auto t0 = clock::now();
-    const TriangleMesh raw = importMesh(path);
-    const double import_s = std::chrono::duration<double>(clock::now() - t0).count();
-    t0 = clock::now();
-    const auto hit = findSelfIntersection(raw);
-    const double test_s = std::chrono::duration<double>(clock::now() - t0).count();
-    std::printf("%-40s %8zu triangles  import %.3f s  self-intersection test %.3f s (%s)\n", f, raw.triangles.size(),
-                import_s, test_s, hit ? "found" : "none");
+    // loadMesh welds, prepares and runs the search with the input's contact tolerance; it throws
+    // on a crossing.
+    LoadedMesh loaded;
+    EXPECT_NO_THROW(loaded = loadMesh(path)) << f;
+    EXPECT_TRUE(loaded.self_intersection_checked) << f << ": the search stopped at its budget";
   }
 }
 
@@ -226,7 +225,7 @@ TEST(SelfIntersection, FansOfLongTriangles) {
   // their neighbours' (crossings only between triangles that share the apex or the centre).
   TriangleMesh folded = cone;
   const int k = 2 + n / 3;
-  const double a = 2 * M_PI * (n / 3 + 2.5) / n;
+  const double a = 2 * std::numbers::pi * (n / 3 + 2.5) / n;
   folded.positions[size_t(k)] = Vec3(50 * std::cos(a), 50 * std::sin(a), 0);
   const auto hit = findSelfIntersection(folded);
   ASSERT_TRUE(hit);
@@ -249,7 +248,7 @@ TEST(SelfIntersection, FansMatchBruteForce) {
     TriangleMesh m = fanCone(n, 50, trial % 2 ? 100 : 3);
     for (int moved = 0; moved < trial % 4; ++moved) {
       const int k = 2 + int(rng() % unsigned(n));
-      const double a = 2 * M_PI * (k - 2 + jitter(rng)) / n;
+      const double a = 2 * std::numbers::pi * (k - 2 + jitter(rng)) / n;
       m.positions[size_t(k)] = Vec3(50 * std::cos(a), 50 * std::sin(a), jitter(rng));
     }
     const auto fast = findSelfIntersection(m);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <numbers>
 #include <random>
 
 #include <Eigen/Geometry>
@@ -215,7 +216,7 @@ TEST(PoseCheck, ApproachFromAboveIsValidFromBelowHitsTheTable) {
   EXPECT_TRUE(v.valid) << reasonName(v.reason);
   EXPECT_NEAR(v.pad_fraction[0], 1.0, 1e-9);
   GraspPose below = above;
-  below.roll = M_PI;
+  below.roll = std::numbers::pi;
   v = checker.checkPose(below, xm, xp);
   EXPECT_FALSE(v.valid);
   EXPECT_EQ(v.reason, Reason::table);
@@ -224,7 +225,7 @@ TEST(PoseCheck, ApproachFromAboveIsValidFromBelowHitsTheTable) {
   EXPECT_EQ(v.offense.part, GripperPart::palm);
   EXPECT_GT(v.offense.value, 0);
   // Sideways approach: clear of the table and the box.
-  below.roll = M_PI / 2;
+  below.roll = std::numbers::pi / 2;
   EXPECT_TRUE(checker.checkPose(below, xm, xp).valid);
   // The one-off call agrees.
   EXPECT_TRUE(dg::checkPose(M, g, above, xm, xp).valid);
@@ -304,7 +305,7 @@ TEST(PoseCheck, PadFractionOverManyHolesMatchesTheWholePolygon) {
   const GripperParams gripper = testGripper();
   PoseChecker checker(M, gripper, opt);
   std::mt19937 rng(3);
-  std::uniform_real_distribution<double> u(-0.9, 0.9), roll(0, 2 * M_PI);
+  std::uniform_real_distribution<double> u(-0.9, 0.9), roll(0, 2 * std::numbers::pi);
   int partial = 0;
   for (int n = 0; n < 200; ++n) {
     const GraspPose pose = graspPoseFor(M, xm, xp, Vec3(0, u(rng), u(rng)), roll(rng));
@@ -369,7 +370,7 @@ TEST(PoseCheck, PalmAndFingerInterference) {
     const Vec3 w = v.offense.point + M.frame.origin_in_file;  // witness on the bump
     EXPECT_GE(w.x(), 3.0 - 1e-9);
     EXPECT_LE(w.y(), 1.5 + 1e-9);
-    v = checker.checkPose(graspPoseFor(M, l, r, at, M_PI / 2), l, r);
+    v = checker.checkPose(graspPoseFor(M, l, r, at, std::numbers::pi / 2), l, r);
     EXPECT_TRUE(v.valid) << reasonName(v.reason);
   }
 }
@@ -522,7 +523,7 @@ TEST(PoseCheck, BuiltAssetModels) {
         Vec3 c = Vec3::Zero();
         for (int v : M.faces[i].loops[0]) c += M.vertices[v].position;
         c /= M.faces[i].loops[0].size();
-        for (double roll : {0.0, M_PI / 2, M_PI}) {
+        for (double roll : {0.0, std::numbers::pi / 2, std::numbers::pi}) {
           const PoseVerdict v = checker.checkPose(graspPoseFor(M, i, j, c, roll), i, j);
           valid += v.valid;
           if (!v.valid) {

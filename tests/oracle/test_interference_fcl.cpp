@@ -6,10 +6,11 @@
 // FCL-collected candidate triangles), with zero disagreements.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <random>
 #include <sstream>
 
@@ -162,7 +163,7 @@ TEST(InterferenceOracle, AgreesWithFclPlusContainmentOnTheCorpus) {
         const Vec3 r(U(rng), U(rng), U(rng));
         pose.center = lo + (r * 1.2 - Vec3::Constant(0.1)).cwiseProduct(hi - lo);
         pose.axis = Vec3(U(rng) - 0.5, U(rng) - 0.5, U(rng) - 0.5).normalized();
-        pose.roll = 2 * M_PI * U(rng);
+        pose.roll = 2 * std::numbers::pi * U(rng);
         pose.width = g.min_opening + U(rng) * (g.max_opening - g.min_opening);
         const Mat3 R = gripperRotation(pose);
         const auto parts = checker.partBoxes(pose.width);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "render/camera.h"
@@ -11,7 +12,7 @@
 namespace dg::render {
 namespace {
 
-constexpr double kDeg = M_PI / 180;
+constexpr double kDeg = std::numbers::pi / 180;
 
 Rotation arcball(double az, double el) {
   Rotation r;
@@ -168,7 +169,7 @@ TEST(Camera, ModeSwitchesKeepTheView) {
   // screen's up axis, so the picture turns as little as possible.
   Rotation down;
   down.mode = RotationMode::arcball;
-  down.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitX())) *
+  down.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(std::numbers::pi / 2, Vec3::UnitX())) *
                      Eigen::Quaterniond(Eigen::AngleAxisd(-0.5, Vec3::UnitY()));
   ASSERT_NEAR(down.worldToEye().row(2).dot(Vec3::UnitY()), 1.0, 1e-12);
   const Rotation td = withMode(down, RotationMode::turntable);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "render/ids.h"
 #include "render_fixture.h"
@@ -72,7 +73,7 @@ TEST(Primitives, PointsAreRoundSpritesOfTheirRadius) {
   for (int y = 0; y < 200; ++y)
     for (int x = 0; x < 200; ++x)
       if (f.ids.at(x, y) == makeId(IdKind::Vertex, 3)) ++n, x0 = std::min(x0, x), x1 = std::max(x1, x);
-  EXPECT_NEAR(n, M_PI * 400, 0.08 * M_PI * 400);  // a disc, not the 40×40 square
+  EXPECT_NEAR(n, std::numbers::pi * 400, 0.08 * std::numbers::pi * 400);  // a disc, not the 40×40 square
   EXPECT_NEAR(x1 - x0 + 1, 40, 2);
   EXPECT_EQ(f.ids.at(100 - 18, 100 - 18), 0u);  // the sprite's corner is empty
 }

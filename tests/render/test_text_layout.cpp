@@ -6,6 +6,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <numbers>
 #include <set>
 #include <sstream>
 
@@ -258,7 +259,7 @@ TEST(TextLayout, ManyFacesKeepTheLabelCountBounded) {
   mesh.positions.emplace_back(0, 50, 0);
   for (int r = 1; r < rings; ++r)
     for (int k = 0; k < segs; ++k) {
-      const double t = M_PI * r / rings, p = 2 * M_PI * k / segs;
+      const double t = std::numbers::pi * r / rings, p = 2 * std::numbers::pi * k / segs;
       mesh.positions.emplace_back(50 * std::sin(t) * std::cos(p), 50 * std::cos(t), 50 * std::sin(t) * std::sin(p));
     }
   mesh.positions.emplace_back(0, -50, 0);

@@ -6,6 +6,7 @@
 #include "render/gl.h"  // epoxy before GLFW, which then includes no GL header
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
+#include <numbers>
 
 #include <array>
 #include <cmath>
@@ -124,7 +125,7 @@ TEST(Window, DrawsASceneReadsItBackAndPresentsItInTheWindow) {
   // At distance d the view's half-height is d·tan 15° scene units: the square covers the
   // middle 1/(d·tan 15°) of it in each direction (of the height; of the width ÷ aspect).
   const double d = 8;
-  const double half = 1.0 / (d * std::tan(15 * M_PI / 180));  // ≈ 0.466 of the half-height
+  const double half = 1.0 / (d * std::tan(15 * std::numbers::pi / 180));  // ≈ 0.466 of the half-height
   ViewDraw v{&s, &gpu, headOn(d), {0, 0, fw, fh}};
   FrameOptions o;
   o.width = fw;
