@@ -181,4 +181,9 @@ std::string vertexLabel(const DualModel& m, int v) {
   return n.empty() ? "v" + std::to_string(v) : n;
 }
 
+std::string edgeLabel(const DualModel& m, int e) {
+  const Edge& edge = m.edges.at(size_t(e));
+  return m.faces.at(size_t(edge.faces[0])).name + "/" + m.faces.at(size_t(edge.faces[1])).name;
+}
+
 }  // namespace dg

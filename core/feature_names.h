@@ -40,5 +40,8 @@ int findVertex(const DualModel& model, const std::string& token);
 
 // A vertex's name, or "v<K>" (its id) when the file gave it none.
 std::string vertexLabel(const DualModel& model, int vertex);
+// An edge by the two faces it joins, as the labels name them: "B/I" (edges carry no labels of
+// their own, so an id would name nothing the user can see).
+std::string edgeLabel(const DualModel& model, int edge);
 
 }  // namespace dg

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "core/feature_names.h"
 #include "core/error.h"
 
 namespace dg::render {
@@ -123,7 +124,7 @@ std::vector<std::string> shortVerdict(const DualModel& m, const PoseVerdict& v) 
   const Offense& o = v.offense;
   std::string second = o.feature != Feature::none ? words(featureName(o.feature)) : "";
   if (o.part != GripperPart::none) second += std::string(second.empty() ? "" : ", ") + words(gripperPartName(o.part));
-  if (o.vertex >= 0) second += ", vertex " + std::to_string(o.vertex);
+  if (o.vertex >= 0) second += ", vertex " + vertexLabel(m, o.vertex);
   else if (o.face >= 0 && o.face < int(m.faces.size())) second += ", face " + m.faces[size_t(o.face)].name;
   if (!second.empty()) out.push_back(second);
   return out;

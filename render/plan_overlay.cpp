@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "core/feature_names.h"
 #include "core/error.h"
 #include "core/gripper.h"
 
@@ -103,8 +104,8 @@ std::string describeVerdict(const DualModel& m, const PoseVerdict& v) {
     std::string ids;
     auto add = [&](const std::string& t) { ids += (ids.empty() ? "" : ", ") + t; };
     if (o.part != GripperPart::none) add(gripperPartName(o.part));
-    if (o.vertex >= 0) add("vertex " + std::to_string(o.vertex));
-    if (o.edge >= 0) add("edge " + std::to_string(o.edge));
+    if (o.vertex >= 0) add("vertex " + vertexLabel(m, o.vertex));
+    if (o.edge >= 0 && o.edge < int(m.edges.size())) add("edge " + edgeLabel(m, o.edge));
     if (o.face >= 0 && o.face < int(m.faces.size())) add("face " + m.faces[size_t(o.face)].name);
     if (o.feature == Feature::pad_area) {
       char b[64];

@@ -4,6 +4,7 @@
 
 #include "render/ids.h"
 #include "viewer/numbers.h"
+#include "core/feature_names.h"
 
 namespace dg::viewer {
 
@@ -46,7 +47,7 @@ std::string describeLink(const DualModel& m, const Link& l) {
     const Vertex& v = m.vertices[size_t(l.vertex)];
     std::string fs;
     for (int f : v.faces) fs += (fs.empty() ? "" : " ") + faceLabel(m, f);
-    return "vertex " + std::to_string(l.vertex) + " at " + vec(v.position) + "\ndual face through " + fs;
+    return "vertex " + vertexLabel(m, l.vertex) + " (id " + std::to_string(l.vertex) + ") at " + vec(v.position) + "\ndual face through " + fs;
   }
   if (l.edge >= 0) {
     const Edge& e = m.edges[size_t(l.edge)];

@@ -6,6 +6,7 @@
 
 #include "viewer/linking.h"
 #include "viewer/numbers.h"
+#include "core/feature_names.h"
 
 namespace dg::viewer {
 
@@ -63,9 +64,10 @@ std::string offenseWords(const DualModel& m, const Offense& o) {
   std::string part = o.part != GripperPart::none ? std::string(gripperPartName(o.part)) : "";
   switch (o.feature) {
     case Feature::object_vertex_inside:
-      return "object vertex " + std::to_string(o.vertex >= 0 ? o.vertex : o.mesh_vertex) + " lies inside the " + part;
+      return (o.vertex >= 0 ? "object vertex " + vertexLabel(m, o.vertex) : "object point (mesh vertex " + std::to_string(o.mesh_vertex) + ")") +
+             " lies inside the " + part;
     case Feature::object_edge_crosses:
-      return "object edge " + (o.edge >= 0 ? std::to_string(o.edge) : std::string("?")) + " crosses a face of the " + part;
+      return "object edge " + (o.edge >= 0 ? edgeLabel(m, o.edge) : std::string("?")) + " crosses a face of the " + part;
     case Feature::gripper_edge_pierces:
       return "an edge of the " + part + " pierces face " + faceLabel(m, o.face);
     case Feature::gripper_inside_object: return "the " + part + " lies inside the object";
