@@ -9,14 +9,14 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    for (const dg::app::ScriptCommand& c : dg::app::parseScript(text, "fuzz.script"))
+    for (const dg::viewer::ScriptCommand& c : dg::viewer::parseScript(text, "fuzz.script"))
       for (size_t i = 0; i < c.args.size(); ++i) {
         try {
-          (void)dg::app::scriptInt(c, i);
+          (void)dg::viewer::scriptInt(c, i);
         } catch (const dg::Error&) {
         }
         try {
-          (void)dg::app::scriptNumber(c, i);
+          (void)dg::viewer::scriptNumber(c, i);
         } catch (const dg::Error&) {
         }
       }
