@@ -1,12 +1,13 @@
 // `dualgrasp snapshot FILE -o OUT.png [--size WxH] [--view both|real|dual] [--camera AZ,EL[,DIST]]
 // [--highlight ...] [--hull] [--ortho] [--legend corner|none] [--info-box]
-// [--pair K [--point P] [--roll DEG] [--gripper G]] ...`: renders the real and/or dual view headless (EGL) into
+// [--pair K [--point P] [--roll DEG] [--gripper G]] [--timings] ...`: renders the real and/or dual view headless (EGL) into
 // a PNG. Same inputs, same machine → same bytes. The PNG is written whole or not at all.
 #include <imgui.h>
 #include <backends/imgui_impl_opengl3.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -34,6 +35,38 @@
 namespace dg::app {
 
 namespace {
+
+// Milliseconds of each phase of one snapshot (--timings). The loader thread's phases run beside
+// the main thread's, so each thread's phases add up to at most `total` on their own.
+struct SnapshotTimings {
+  using Clock = std::chrono::steady_clock;
+  static double ms(Clock::time_point from, Clock::time_point to) {
+    return std::chrono::duration<double, std::milli>(to - from).count();
+  }
+  // Main thread, in order.
+  double context = 0, shaders = 0, warmup = 0, wait = 0, frame = 0, readback = 0, png = 0;
+  // Loader thread, in order.
+  double import = 0, model = 0, plan = 0, scenes = 0;
+  double total = 0;  // the command's callback, parse to PNG written
+
+  std::string line() const {
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "timings ms: context %.1f shaders %.1f warm-up %.1f wait %.1f frame %.1f readback %.1f "
+                  "png %.1f | loader: import %.1f model %.1f plan %.1f scenes %.1f | total %.1f",
+                  context, shaders, warmup, wait, frame, readback, png, import, model, plan, scenes, total);
+    return buf;
+  }
+};
+
+// The time of the frame's read-back passes (FrameOptions::profile marks them after a glFinish,
+// so they hold the copy alone, not the drawing before it).
+double readbackMs(const render::Frame& f) {
+  double ms = 0;
+  for (const auto& t : f.timings)
+    if (t.pass.find("readback") != std::string::npos) ms += t.wall_ms;
+  return ms;
+}
 
 // A unit cube's model: the scene of the warm-up frame (every pass and primitive kind a model's
 // snapshot draws: faces, edges, points, labels, table).
@@ -204,7 +237,7 @@ void addSnapshotCommand(CLI::App& root) {
     double roll = 0;
     GripperChoice gripper;
     double zoom = 1, dual_zoom = 1;
-    bool empty_scene = false;
+    bool empty_scene = false, timings = false;
     bool hull = false, info_box = false, face_colors = false, no_compress = false, no_labels = false,
          no_table = false, ortho = false;
   };
@@ -236,10 +269,17 @@ void addSnapshotCommand(CLI::App& root) {
   cmd->add_flag("--ortho", a->ortho, "Orthographic (parallel) projection in both views");
   cmd->add_option("--legend", a->legend, "corner: each view's legend in the corner where it covers no geometry; none: no legend")
       ->capture_default_str();
+  cmd->add_flag("--timings", a->timings,
+                "Print one line on stderr with each phase's milliseconds (context, shaders, warm-up frame, "
+                "wait for the model, frame, readback, PNG; the loader thread's import, model, plan, scenes). "
+                "The frame then finishes after each pass, which makes it slightly slower");
   cmd->add_flag("--empty-scene", a->empty_scene,
                 "Render nothing (no FILE): the benchmark's floor for the same image size");
   cmd->footer("Example: dualgrasp snapshot assets/fig1-offcentre-notch.obj -o fig1.png --size 1600x800 --highlight B,C");
   cmd->callback([a] {
+    using Clock = SnapshotTimings::Clock;
+    const Clock::time_point start = Clock::now();
+    SnapshotTimings times;
     render::SnapshotOptions o;
     std::tie(o.width, o.height) = parseSize(a->size);
     const auto view = render::parseViewMode(a->view);
@@ -259,6 +299,7 @@ void addSnapshotCommand(CLI::App& root) {
     else if (a->legend == "none") o.frame.legend = render::LegendMode::None;
     else throw Error("--legend", "unknown placement '" + a->legend + "' (use corner or none)");
     o.ids = false;  // the PNG needs only the labels' visibility
+    o.frame.profile = a->timings;  // separates the readback from the drawing before it
     render::validateSnapshotOptions(o);
     checkWritable(a->out);
     if (a->empty_scene) {
@@ -291,7 +332,18 @@ void addSnapshotCommand(CLI::App& root) {
       render::SnapshotScenes scenes;
     };
     std::future<Loaded> job = std::async(std::launch::async, [&]() {
-      Loaded l{loadDualModel(a->file, mo), {}, {}, {}};
+      // loadDualModel's two steps, apart so that --timings can tell them apart.
+      Clock::time_point t = Clock::now();
+      LoadOptions lo;
+      lo.weld = mo.tolerances.weld;
+      lo.degenerate_area = mo.tolerances.degenerate_area;
+      lo.body = mo.body;
+      const LoadedMesh mesh = loadMesh(a->file, lo);
+      times.import = SnapshotTimings::ms(t, Clock::now());
+      t = Clock::now();
+      Loaded l{buildDualModel(mesh, mo), {}, {}, {}};
+      times.model = SnapshotTimings::ms(t, Clock::now());
+      t = Clock::now();
       if (a->pair) {
         const GripperParams gripper = resolveGripper(a->gripper, l.model.diagonal, &l.note);
         const PlanResult plan = dg::plan(l.model, gripper);
@@ -314,9 +366,12 @@ void addSnapshotCommand(CLI::App& root) {
         }
         l.overlay = render::planOverlay(l.model, plan, gripper, choice, verdict).overlay;
       }
+      times.plan = SnapshotTimings::ms(t, Clock::now());
+      t = Clock::now();
       // Highlights first: they are part of the scenes.
       parseHighlights(a->highlight, l.model, l.overlay);
       l.scenes = render::buildSnapshotScenes(l.model, l.overlay, o);
+      times.scenes = SnapshotTimings::ms(t, Clock::now());
       return l;
     });
 
@@ -326,27 +381,42 @@ void addSnapshotCommand(CLI::App& root) {
     std::unique_ptr<render::Context> context;
     std::optional<render::Renderer> renderer_slot;
     try {
+      Clock::time_point t = Clock::now();
       context = render::createContext(co);
+      times.context = SnapshotTimings::ms(t, Clock::now());
+      t = Clock::now();
       renderer_slot.emplace();
+      times.shaders = SnapshotTimings::ms(t, Clock::now());
+      t = Clock::now();
       render::renderSnapshot(*renderer_slot, warmupModel(), {}, o);
+      times.warmup = SnapshotTimings::ms(t, Clock::now());
     } catch (...) {
       job.wait();  // the loader reads `a` and `mo`; it must finish before they go
       throw;
     }
     render::Renderer& renderer = *renderer_slot;
+    Clock::time_point t = Clock::now();
     Loaded loaded = job.get();
+    times.wait = SnapshotTimings::ms(t, Clock::now());
     const DualModel& m = loaded.model;
     render::Overlay& ov = loaded.overlay;
     if (!loaded.note.empty()) std::cerr << loaded.note << "\n";
     if (a->pair) std::cout << ov.caption << "\n";
 
     if (!render::Font::standard().note().empty()) std::cerr << render::Font::standard().note() << "\n";
+    t = Clock::now();
     std::unique_ptr<InfoBox> ui;
     if (a->info_box) ui = std::make_unique<InfoBox>(o.width, o.height);
     std::function<void()> hook;
     if (ui) hook = [&] { ui->draw(m, o, a->file); };
     render::Snapshot snap = render::renderSnapshot(renderer, loaded.scenes, o, hook);
+    times.readback = readbackMs(snap.frame);
+    times.frame = SnapshotTimings::ms(t, Clock::now()) - times.readback;
+    t = Clock::now();
     render::writePng(a->out, snap.frame.color);
+    times.png = SnapshotTimings::ms(t, Clock::now());
+    times.total = SnapshotTimings::ms(start, Clock::now());
+    if (a->timings) std::cerr << times.line() << "\n";
     std::cout << "wrote " << a->out << " (" << o.width << "x" << o.height << ", " << context->backend()
               << ")\n";
   });
