@@ -388,7 +388,10 @@ void addSnapshotCommand(CLI::App& root) {
       renderer_slot.emplace();
       times.shaders = SnapshotTimings::ms(t, Clock::now());
       t = Clock::now();
-      render::renderSnapshot(*renderer_slot, warmupModel(), {}, o);
+      // The warm-up only pays while the import runs beside it: a model already loaded (small
+      // files load before the context exists) has its frame compile the same variants itself.
+      if (job.wait_for(std::chrono::seconds(0)) != std::future_status::ready)
+        render::renderSnapshot(*renderer_slot, warmupModel(), {}, o);
       times.warmup = SnapshotTimings::ms(t, Clock::now());
     } catch (...) {
       job.wait();  // the loader reads `a` and `mo`; it must finish before they go
