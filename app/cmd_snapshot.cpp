@@ -321,10 +321,11 @@ void addSnapshotCommand(CLI::App& root) {
     mo.body = idOption("--body", a->body);
     requireRange("--point", a->point, 0, OptionLimits{}.max_face_id);
     if (!std::isfinite(a->roll)) throw Error("--roll", "must be a finite number of degrees");
-    // The model (and the plan) load on a second thread while this one starts the GL context and
-    // renders a small model with the same options, so that llvmpipe compiles its shader variants
-    // and the framebuffers exist before the real scene arrives: the import overlaps the start-up
-    // instead of following it. An error of either thread is reported as before, nothing written.
+    // The model (and the plan) load on a second thread while this one starts the GL context and,
+    // while the model is still loading, renders a small model with the same options, so that
+    // llvmpipe compiles its shader variants and the framebuffers exist before the real scene
+    // arrives: the import overlaps the start-up instead of following it. An error of either
+    // thread is reported as before, nothing written.
     struct Loaded {
       DualModel model;
       render::Overlay overlay;
