@@ -11,6 +11,7 @@
 
 #include "viewer/viewer.h"
 #include "core/error.h"
+#include "core/feature_names.h"
 
 namespace dg::viewer {
 
@@ -458,10 +459,13 @@ void Viewer::panelPairs() {
     for (const char* c : {"#", "pair", "set", "width", "rank", "overlap", "valid"}) ImGui::TableSetupColumn(c);
     ImGui::TableSetupScrollFreeze(0, 1);
     ImGui::TableHeadersRow();
+    // The rows the step panel's filter admits, so the table and the step controls agree.
+    const std::vector<int> rows = admittedPairs(*plan_, pair_filter_);
     ImGuiListClipper clip;
-    clip.Begin(int(plan_->pairs.size()));
+    clip.Begin(int(rows.size()));
     while (clip.Step())
-      for (int k = clip.DisplayStart; k < clip.DisplayEnd; ++k) {
+      for (int row = clip.DisplayStart; row < clip.DisplayEnd; ++row) {
+        const int k = rows[size_t(row)];
         const PairResult& p = plan_->pairs[size_t(k)];
         ImGui::TableNextRow();
         ImGui::TableNextColumn();
@@ -489,9 +493,10 @@ void Viewer::panelStep() {
   if (!planMatchesModel() || step_.pair < 0 || !ImGui::CollapsingHeader("Step", ImGuiTreeNodeFlags_DefaultOpen)) return;
   const PairResult& p = plan_->pairs[size_t(step_.pair)];
   ImGui::Text("pair %d of %zu: %s-%s", step_.pair, plan_->pairs.size(), faceLabel(*model_, p.fi).c_str(), faceLabel(*model_, p.fj).c_str());
-  if (ImGui::ArrowButton("pp", ImGuiDir_Left)) setStep(stepPair(*plan_, step_, -1));
+  panelPairFilter();
+  if (ImGui::ArrowButton("pp", ImGuiDir_Left)) setStep(stepPair(*plan_, step_, -1, pair_filter_));
   ImGui::SameLine();
-  if (ImGui::ArrowButton("np", ImGuiDir_Right)) setStep(stepPair(*plan_, step_, 1));
+  if (ImGui::ArrowButton("np", ImGuiDir_Right)) setStep(stepPair(*plan_, step_, 1, pair_filter_));
   ImGui::SameLine();
   ImGui::Text("pair");
   ImGui::SameLine();
@@ -513,8 +518,42 @@ void Viewer::panelStep() {
   if (ImGui::Button(playing_ ? "Pause (space)" : "Play (space)")) playing_ = !playing_;
   ImGui::SameLine();
   if (ImGui::Button("Next valid (N)"))
-    if (auto s = nextValidPose(*plan_, plan_options_, step_)) setStep(*s);
+    if (auto s = nextValidPose(*plan_, plan_options_, step_, pair_filter_)) setStep(*s);
   drawRollDiagram();
+}
+
+void Viewer::panelPairFilter() {
+  // Valid only, one FPO set (§7.1.2), one face: the step controls and the pairs table show only
+  // the pairs that pass all that are set.
+  PairFilter f = pair_filter_;
+  bool changed = ImGui::Checkbox("valid only", &f.valid_only);
+  ImGui::SameLine();
+  const char* sets[] = {"any set", "FPO_ch", "FPO_d", "FPO_s"};
+  int set = f.set ? int(*f.set) + 1 : 0;
+  ImGui::SetNextItemWidth(panel_w_ * 0.22f);
+  if (ImGui::Combo("##set", &set, sets, 4)) {
+    f.set = set == 0 ? std::nullopt : std::optional<PairSet>(PairSet(set - 1));
+    changed = true;
+  }
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(panel_w_ * 0.16f);
+  if (ImGui::InputTextWithHint("face##filter", "any", filter_face_text_, sizeof filter_face_text_,
+                               ImGuiInputTextFlags_EnterReturnsTrue)) {
+    const std::string t = filter_face_text_;
+    const int k = t.empty() ? -1 : findFace(*model_, t);
+    if (t.empty() || k >= 0) {
+      f.face = k;
+      changed = true;
+    } else {
+      message_ = "pair filter: no face '" + t + "' (a face name or id)";
+    }
+  }
+  if (changed) setPairFilter(f);
+  if (pair_filter_.any()) {
+    const size_t n = admittedPairs(*plan_, pair_filter_).size();
+    ImGui::TextColored(n ? kDim : kBad, "%zu of %zu pairs pass: %s", n, plan_->pairs.size(),
+                       describe(pair_filter_, *model_).c_str());
+  }
 }
 
 void Viewer::drawRollDiagram() {

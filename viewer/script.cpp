@@ -32,7 +32,7 @@ const std::map<std::string, Arity>& verbs() {
       {"bench-frames", {2, 2, false}}, {"msaa", {1, 1, false}},
       {"open-async", {1, 1, true}},    {"wait-load", {0, 0, false}},   {"cancel-load", {0, 0, false}},
       {"expect-loading", {0, 0, false}}, {"orbit", {2, 2, false}},    {"rotation-mode", {1, 1, false}},
-      {"expect-rotation-mode", {1, 1, false}},
+      {"expect-rotation-mode", {1, 1, false}}, {"filter", {1, 2, false}}, {"print-step", {0, 0, false}},
   };
   return v;
 }

@@ -109,7 +109,7 @@ void Viewer::runCommand(const ScriptCommand& c) {
   } else if (v == "next-pair" || v == "prev-pair") {
     needPlan();
     if (plan_->pairs.empty()) throw Error(where, "the plan has no pairs");
-    setStep(stepPair(*plan_, step_, v == "next-pair" ? 1 : -1));
+    setStep(stepPair(*plan_, step_, v == "next-pair" ? 1 : -1, pair_filter_));
   } else if (v == "point") {
     needPlan();
     const int k = scriptInt(c, 0);
@@ -207,6 +207,33 @@ void Viewer::runCommand(const ScriptCommand& c) {
     if (v == "rotation-mode") setRotationMode(*m);
     else if (*m != settings_.rotation_mode)
       throw Error(where, std::string("the rotation mode is ") + rotationModeName(settings_.rotation_mode));
+  } else if (v == "filter") {
+    PairFilter f = pair_filter_;
+    const std::string& what = c.args[0];
+    const bool one = c.args.size() == 1;
+    if (what == "none" && one) f = {};
+    else if (what == "valid" && one) f.valid_only = true;
+    else if (what == "set" && !one) {
+      const std::string& n = c.args[1];
+      if (n == "ch") f.set = PairSet::ch;
+      else if (n == "d") f.set = PairSet::d;
+      else if (n == "s") f.set = PairSet::s;
+      else throw Error(where, "filter set: expected ch, d or s, got '" + n + "'");
+    } else if (what == "face" && !one) {
+      if (!model_) throw Error(where, "no model is open");
+      f.face = scriptFeature(c, "face", 1, *model_);
+      if (f.face < 0 || f.face >= int(model_->faces.size()))
+        throw Error(where, "face " + std::to_string(f.face) + " out of range (" + std::to_string(model_->faces.size()) + ")");
+    } else {
+      throw Error(where, "filter valid | filter set ch|d|s | filter face F | filter none");
+    }
+    setPairFilter(f);
+  } else if (v == "print-step") {
+    needPlan();
+    const int fi = step_.pair >= 0 ? plan_->pairs[size_t(step_.pair)].fi : -1;
+    const int fj = step_.pair >= 0 ? plan_->pairs[size_t(step_.pair)].fj : -1;
+    std::printf("step pair=%d fi=%d fj=%d point=%d roll=%d\n", step_.pair, fi, fj, step_.point, step_.roll);
+    std::fflush(stdout);
   } else if (v == "fit") {
     fit();
   } else if (v == "expect-error") {

@@ -25,11 +25,52 @@ StepState clampStep(const PlanResult& r, const PlannerOptions& o, StepState s) {
   return s;
 }
 
-StepState stepPair(const PlanResult& r, StepState s, int delta) {
-  if (r.pairs.empty()) return {-1, 0, 0};
-  s.pair = s.pair < 0 ? 0 : wrap(s.pair + delta, int(r.pairs.size()));
-  s.point = 0;
-  s.roll = 0;
+bool admits(const PairFilter& f, const PairResult& p) {
+  if (f.valid_only && p.valid_poses <= 0) return false;
+  if (f.set && p.set != *f.set) return false;
+  if (f.face >= 0 && p.fi != f.face && p.fj != f.face) return false;
+  return true;
+}
+
+std::string describe(const PairFilter& f, const DualModel& m) {
+  std::string s;
+  auto add = [&](const std::string& w) { s += (s.empty() ? "" : ", ") + w; };
+  if (f.valid_only) add("valid");
+  if (f.set) add(std::string("FPO_") + pairSetName(*f.set));
+  if (f.face >= 0) add("face " + faceLabel(m, f.face));
+  return s;
+}
+
+std::vector<int> admittedPairs(const PlanResult& r, const PairFilter& f) {
+  std::vector<int> out;
+  for (size_t k = 0; k < r.pairs.size(); ++k)
+    if (admits(f, r.pairs[k])) out.push_back(int(k));
+  return out;
+}
+
+StepState stepPair(const PlanResult& r, StepState s, int delta, const PairFilter& f) {
+  const int n = int(r.pairs.size());
+  if (n == 0) return {-1, 0, 0};
+  // |delta| moves, each to the nearest admitted pair in delta's direction, wrapping.
+  const int dir = delta < 0 ? -1 : 1;
+  int at = s.pair < 0 ? (dir > 0 ? -1 : 0) : s.pair;
+  for (int moved = 0; moved < std::max(1, std::abs(delta)); ++moved) {
+    int k = 1;
+    while (k <= n && !admits(f, r.pairs[size_t(wrap(at + dir * k, n))])) ++k;
+    if (k > n) return s;  // nothing passes: stay
+    at = wrap(at + dir * k, n);
+  }
+  return {at, 0, 0};
+}
+
+StepState admittedStep(const PlanResult& r, StepState s, const PairFilter& f) {
+  const int n = int(r.pairs.size());
+  if (n == 0) return {-1, 0, 0};
+  const int from = std::clamp(s.pair, 0, n - 1);
+  for (int k = 0; k < n; ++k) {
+    const int i = wrap(from + k, n);
+    if (admits(f, r.pairs[size_t(i)])) return i == s.pair ? s : StepState{i, 0, 0};
+  }
   return s;
 }
 
@@ -44,15 +85,22 @@ StepState stepRoll(const PlannerOptions& o, StepState s, int delta) {
   return s;
 }
 
-std::optional<StepState> nextValidPose(const PlanResult& r, const PlannerOptions& o, StepState s) {
-  if (r.grasps.empty()) return std::nullopt;
+std::optional<StepState> nextValidPose(const PlanResult& r, const PlannerOptions& o, StepState s,
+                                       const PairFilter& f) {
   // Grasps are in priority order = (pair, point, roll) order; the first one after s, wrapping.
   auto key = [](int pair, int point, int roll) { return std::array<int, 3>{pair, point, roll}; };
+  auto passes = [&](const Grasp& g) {
+    return g.pair >= 0 && g.pair < int(r.pairs.size()) && admits(f, r.pairs[size_t(g.pair)]);
+  };
   const auto cur = key(s.pair, s.point, s.roll);
-  for (const Grasp& g : r.grasps)
+  const Grasp* first = nullptr;
+  for (const Grasp& g : r.grasps) {
+    if (!passes(g)) continue;
+    if (!first) first = &g;
     if (key(g.pair, g.point, g.roll_index) > cur) return StepState{g.pair, g.point, g.roll_index};
-  const Grasp& g = r.grasps.front();
-  return StepState{g.pair, g.point, g.roll_index};
+  }
+  if (!first) return std::nullopt;
+  return StepState{first->pair, first->point, first->roll_index};
 }
 
 // ---- the current pose -----------------------------------------------------------------------

@@ -297,7 +297,10 @@ void Viewer::pollPlanner() {
   StepState s{0, 0, 0};
   if (!plan_->grasps.empty()) s = {plan_->grasps[0].pair, plan_->grasps[0].point, plan_->grasps[0].roll_index};
   sweep_key_ = {-2, -2};
-  setStep(s);
+  if (pair_filter_.face >= int(plan_model_->faces.size())) pair_filter_.face = -1;  // another model's face
+  if (pair_filter_.any())
+    if (auto v = nextValidPose(*plan_, plan_options_, {-1, 0, 0}, pair_filter_)) s = *v;
+  setStep(admittedStep(*plan_, s, pair_filter_));
   char b[160];
   std::snprintf(b, sizeof b, "planner %s in %.2f s: %lld suitable pairs, %lld valid grasps", plan_->cancelled ? "cancelled" : "done",
                 plan_seconds_, plan_->counts.suitable_pairs, plan_->counts.valid);
@@ -310,6 +313,13 @@ void Viewer::setStep(const StepState& s) {
   if (!planMatchesModel()) return;
   step_ = clampStep(*plan_, plan_options_, s);
   pose_dirty_ = true;
+}
+
+void Viewer::setPairFilter(const PairFilter& f) {
+  pair_filter_ = f;
+  std::snprintf(filter_face_text_, sizeof filter_face_text_, "%s",
+                f.face >= 0 && model_ && f.face < int(model_->faces.size()) ? faceLabel(*model_, f.face).c_str() : "");
+  if (planMatchesModel()) setStep(admittedStep(*plan_, step_, pair_filter_));
 }
 
 void Viewer::updatePose() {
@@ -652,14 +662,14 @@ void Viewer::handleKeys() {
   if (io.WantTextInput) return;
   auto pressed = [](int key) { return ImGui::IsKeyPressed(key, true); };
   const bool have = planMatchesModel();
-  if (have && pressed(GLFW_KEY_RIGHT)) setStep(stepPair(*plan_, step_, 1));
-  if (have && pressed(GLFW_KEY_LEFT)) setStep(stepPair(*plan_, step_, -1));
+  if (have && pressed(GLFW_KEY_RIGHT)) setStep(stepPair(*plan_, step_, 1, pair_filter_));
+  if (have && pressed(GLFW_KEY_LEFT)) setStep(stepPair(*plan_, step_, -1, pair_filter_));
   if (have && pressed(GLFW_KEY_DOWN)) setStep(stepPoint(*plan_, step_, 1));
   if (have && pressed(GLFW_KEY_UP)) setStep(stepPoint(*plan_, step_, -1));
   if (have && pressed(GLFW_KEY_RIGHT_BRACKET)) setStep(stepRoll(plan_options_, step_, 1));
   if (have && pressed(GLFW_KEY_LEFT_BRACKET)) setStep(stepRoll(plan_options_, step_, -1));
   if (have && pressed(GLFW_KEY_N))
-    if (auto s = nextValidPose(*plan_, plan_options_, step_)) setStep(*s);
+    if (auto s = nextValidPose(*plan_, plan_options_, step_, pair_filter_)) setStep(*s);
   if (ImGui::IsKeyPressed(GLFW_KEY_SPACE, false)) playing_ = have && !playing_;
   if (ImGui::IsKeyPressed(GLFW_KEY_F, false)) fit();
   if (ImGui::IsKeyPressed(GLFW_KEY_S, false)) {

@@ -82,6 +82,8 @@ private:
   void pollPlanner();
   bool planMatchesModel() const;
   void setStep(const StepState& s);
+  // Sets the pair filter and moves the step to the first pair it admits (viewer/stepping.h).
+  void setPairFilter(const PairFilter& f);
   void updatePose();
   void rebuildScenes();
   void applyHighlight(const std::vector<Link>& links);
@@ -114,6 +116,7 @@ private:
   void panelPlanner();
   void panelPairs();
   void panelStep();
+  void panelPairFilter();
   void panelValidity();
   void panelOrigin();
   void drawRollDiagram();
@@ -158,6 +161,8 @@ private:
   bool plan_stale_ = false;  // gripper or options changed since the run
 
   StepState step_;
+  PairFilter pair_filter_;  // the pairs the step controls move through
+  char filter_face_text_[32] = "";
   PoseReport report_;
   std::vector<PoseVerdict> sweep_;
   std::vector<RollInterval> sweep_intervals_;  // maximal valid-roll intervals of the sweep

@@ -8,9 +8,13 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <array>
+#include <functional>
 #include <map>
 #include <set>
 #include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "viewer_window.h"
 
@@ -117,6 +121,71 @@ TEST_F(ViewerWindow, PlannerStepsHoverAndRollInTheWindow) {
 // bench-frames reports frame times; the views are rendered again only when they change.
 // The viewer draws the gripper as its body (palm, fingers, pads: boxes 0-4 of
 // render::gripperBoxes) by default; the toggle gripper-models adds G_o and G_i (boxes 5, 6).
+// The pairs `step pair=K fi= fj=` lines name, in the order printed.
+std::vector<std::array<int, 3>> printedSteps(const std::string& out) {
+  std::vector<std::array<int, 3>> v;
+  std::istringstream in(out);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::array<int, 3> s{};
+    if (std::sscanf(line.c_str(), "step pair=%d fi=%d fj=%d", &s[0], &s[1], &s[2]) == 3) v.push_back(s);
+  }
+  return v;
+}
+
+TEST_F(ViewerWindow, PairFilterStepsThroughExactlyThePairsItAdmits) {
+  // The comb of Fig. 12 has pairs of all three FPO sets, some with valid poses and some without.
+  const std::string comb = kAssets + "fig12-comb.obj";
+  const RunResult plan = runDualgrasp("plan " + comb + " --json -");
+  ASSERT_EQ(plan.status, 0) << plan.err;
+  const nlohmann::json pairs = nlohmann::json::parse(plan.out).at("pairs");
+  const int n = int(pairs.size());
+  ASSERT_GE(n, 4);
+  struct Case {
+    std::string filter;
+    std::function<bool(const nlohmann::json&)> admits;
+  };
+  const std::string face = pairs[0].at("names")[1].get<std::string>();  // by name, as a user types it
+  const std::vector<Case> cases = {
+      {"valid", [](const nlohmann::json& p) { return p.at("valid_poses").get<int>() > 0; }},
+      {"set s", [](const nlohmann::json& p) { return p.at("set") == "s"; }},
+      {"set d", [](const nlohmann::json& p) { return p.at("set") == "d"; }},
+      {"face " + face, [&](const nlohmann::json& p) { return p.at("names")[0] == face || p.at("names")[1] == face; }},
+  };
+  for (const Case& c : cases) {
+    std::vector<int> want;
+    for (int k = 0; k < n; ++k)
+      if (c.admits(pairs[size_t(k)])) want.push_back(k);
+    ASSERT_FALSE(want.empty()) << c.filter;
+    ASSERT_LT(want.size(), size_t(n)) << c.filter << ": the case would not tell a filter from none";
+    // One step past a full cycle forwards, then back: the filter holds in both directions.
+    std::string script = "open " + comb + "\nrun-planner\nfilter none\nfilter " + c.filter + "\nprint-step\n";
+    for (int k = 0; k <= n; ++k) script += "next-pair\nprint-step\n";
+    for (int k = 0; k <= n; ++k) script += "prev-pair\nprint-step\n";
+    const RunResult r = view(script + "quit\n");
+    ASSERT_EQ(r.status, 0) << c.filter << ": " << r.err;
+    const auto steps = printedSteps(r.out);
+    ASSERT_EQ(steps.size(), size_t(2 * n + 3)) << r.out;
+    std::set<int> seen;
+    for (const auto& s : steps) {
+      seen.insert(s[0]);
+      // The printed faces are the plan's pair (same indices as `plan --json`).
+      EXPECT_EQ(s[1], pairs[size_t(s[0])].at("faces")[0].get<int>()) << c.filter;
+      EXPECT_EQ(s[2], pairs[size_t(s[0])].at("faces")[1].get<int>()) << c.filter;
+    }
+    EXPECT_EQ(seen, std::set<int>(want.begin(), want.end())) << c.filter;
+    // Forwards each step goes to the next admitted pair in plan order, wrapping; backwards the reverse.
+    const auto at = [&](int pair) { return int(std::find(want.begin(), want.end(), pair) - want.begin()); };
+    const int m = int(want.size());
+    for (int k = 1; k <= n + 1; ++k) EXPECT_EQ(at(steps[size_t(k)][0]), (at(steps[size_t(k - 1)][0]) + 1) % m) << c.filter;
+    for (int k = n + 2; k < 2 * n + 3; ++k)
+      EXPECT_EQ(at(steps[size_t(k)][0]), (at(steps[size_t(k - 1)][0]) + m - 1) % m) << c.filter;
+  }
+  // A bad set or face is refused with a message (the "!" lines expect the failure).
+  const RunResult bad = view("open " + comb + "\nrun-planner\n! filter set x\n! filter face nosuchface\n! filter valid extra\nquit\n");
+  EXPECT_EQ(bad.status, 0) << bad.err;
+}
+
 TEST_F(ViewerWindow, GripperModelsAreAnOptionalLayer) {
   const RunResult r = view("open " + kModel + "\nrun-planner\npair 1\npoint 0\nroll 90\nscreenshot-ids " + p("body") +
                            "\ntoggle gripper-models on\nscreenshot-ids " + p("models") + "\nquit\n");
