@@ -18,21 +18,8 @@ namespace {
 
 using namespace palette;  // render/palette.h: one place, so both views and the legends agree.
 
-Color pastel(int i) {
-  // Golden-ratio hues: neighbours differ, the same face keeps its colour across runs.
-  double h = std::fmod(0.13 + i * 0.618033988749895, 1.0) * 6.0;
-  double x = 1 - std::abs(std::fmod(h, 2.0) - 1);
-  double r = 0, g = 0, b = 0;
-  switch (int(h)) {
-    case 0: r = 1, g = x; break;
-    case 1: r = x, g = 1; break;
-    case 2: g = 1, b = x; break;
-    case 3: g = x, b = 1; break;
-    case 4: r = x, b = 1; break;
-    default: r = 1, b = x; break;
-  }
-  return {float(0.55 + 0.40 * r), float(0.55 + 0.40 * g), float(0.55 + 0.40 * b), 1};
-}
+// The same face keeps its colour across runs; the palette leaves out the highlight's teal.
+Color pastel(int i) { return kFacePalette[size_t(i) % std::size(kFacePalette)]; }
 
 Color withAlpha(Color c, float a) {
   c[3] = a;

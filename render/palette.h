@@ -46,6 +46,22 @@ inline constexpr Color kTableDual{0.55f, 0.38f, 0.20f, 1};
 // face's fill in the real view.
 inline constexpr Color kHighlight{0.00f, 0.72f, 0.85f, 1};
 inline constexpr Color kHighlightFace{0.55f, 0.90f, 0.96f, 1};
+// One pastel per face (toggle face-colors), face f gets kFacePalette[f mod its size]: hues 30°
+// or more apart, in an order where neighbours differ, none near the teal highlight (hues 165°–210°
+// left out), the pair yellow or the failing red, so a highlighted, paired or failing face never
+// looks like an ordinary coloured one.
+inline constexpr Color kFacePalette[] = {
+    {0.95f, 0.75f, 0.55f, 1},  // hue 30
+    {0.55f, 0.95f, 0.75f, 1},  // hue 150
+    {0.75f, 0.55f, 0.95f, 1},  // hue 270
+    {0.75f, 0.95f, 0.55f, 1},  // hue 90
+    {0.55f, 0.65f, 0.95f, 1},  // hue 225
+    {0.95f, 0.55f, 0.75f, 1},  // hue 330
+    {0.55f, 0.95f, 0.55f, 1},  // hue 120
+    {0.65f, 0.55f, 0.95f, 1},  // hue 255
+    {0.95f, 0.85f, 0.55f, 1},  // hue 45
+    {0.95f, 0.55f, 0.95f, 1},  // hue 300
+};
 inline constexpr Color kText{0.05f, 0.05f, 0.10f, 1};
 inline constexpr Color kInk{0.05f, 0.05f, 0.10f, 1};
 

@@ -10,6 +10,7 @@
 #include <numeric>
 
 #include "viewer/viewer.h"
+#include "viewer/numbers.h"
 #include "core/error.h"
 #include "core/feature_names.h"
 
@@ -134,7 +135,12 @@ void Viewer::drawMenu() {
     ImGui::EndMenu();
   }
   ImGui::SameLine(ImGui::GetWindowWidth() - 330 * ui_scale_);
-  ImGui::TextColored(kDim, "%s  %.1f ms/frame", loader_.pending() ? "loading..." : job_.running() ? "planning..." : "", frame_ms_);
+  // The frame time says how this machine draws, not what the model is: a capture leaves it out,
+  // so screenshots of the same state agree from one machine to the next.
+  const bool frame_time = settings_.display.frame_time && screenshot_path_.empty();
+  const char* busy = loader_.pending() ? "loading..." : job_.running() ? "planning..." : "";
+  if (frame_time) ImGui::TextColored(kDim, "%s  %.1f ms/frame", busy, frame_ms_);
+  else ImGui::TextColored(kDim, "%s", busy);
   ImGui::EndMainMenuBar();
 }
 
@@ -225,11 +231,11 @@ void Viewer::panelTables() {
           if (ImGui::IsItemHovered()) table_hover_ = Link{f, -1, -1};
           ImGui::PopID();
           ImGui::TableNextColumn();
-          ImGui::Text("(%.3g, %.3g, %.3g)", x.dual.x(), x.dual.y(), x.dual.z());
+          ImGui::TextUnformatted(vec(x.dual).c_str());  // num: no "-0"
           ImGui::TableNextColumn();
           ImGui::TextColored(x.sign > 0 ? kGood : kBad, "%s", x.sign > 0 ? "+" : "-");
           ImGui::TableNextColumn();
-          ImGui::Text("%.4g", planeDistance(x.dual));
+          ImGui::TextUnformatted(num(planeDistance(x.dual), 4).c_str());
           ImGui::TableNextColumn();
           ImGui::Text("%s", x.on_hull ? "yes" : "");
         }
@@ -275,7 +281,7 @@ void Viewer::panelTables() {
           if (ImGui::IsItemHovered()) table_hover_ = Link{-1, v, -1};
           ImGui::PopID();
           ImGui::TableNextColumn();
-          ImGui::Text("(%.3g, %.3g, %.3g)", x.position.x(), x.position.y(), x.position.z());
+          ImGui::TextUnformatted(vec(x.position).c_str());
           ImGui::TableNextColumn();
           std::string fs;
           for (int f : x.faces) fs += (fs.empty() ? "" : " ") + faceLabel(m, f);
@@ -507,10 +513,11 @@ void Viewer::panelStep() {
   ImGui::Text("point %d of %zu", step_.point, p.points.size());
   int roll = step_.roll;
   const int n = std::max(1, plan_options_.rolls);
-  char fmt[48];
-  std::snprintf(fmt, sizeof fmt, "%%d = %.4g deg", rollDegrees(roll, n));
-  ImGui::SetNextItemWidth(panel_w_ * 0.55f);
-  if (ImGui::SliderInt("roll", &roll, 0, n - 1, fmt)) setStep({step_.pair, step_.point, roll});
+  // The value beside the slider, not in it, where the grab would cover it.
+  ImGui::SetNextItemWidth(panel_w_ * 0.45f);
+  if (ImGui::SliderInt("##roll", &roll, 0, n - 1, "")) setStep({step_.pair, step_.point, roll});
+  ImGui::SameLine();
+  ImGui::Text("roll %d = %s deg", step_.roll, num(rollDegrees(step_.roll, n), 4).c_str());
   if (ImGui::Button("[")) setStep(stepRoll(plan_options_, step_, -1));
   ImGui::SameLine();
   if (ImGui::Button("]")) setStep(stepRoll(plan_options_, step_, 1));

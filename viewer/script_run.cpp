@@ -239,6 +239,9 @@ void Viewer::runCommand(const ScriptCommand& c) {
   } else if (v == "expect-error") {
     if (error_.find(c.args[0]) == std::string::npos)
       throw Error(where, "expected the shown error to contain '" + c.args[0] + "', shown: '" + error_ + "'");
+  } else if (v == "expect-title") {
+    if (title_.find(c.args[0]) == std::string::npos)
+      throw Error(where, "expected the window title to contain '" + c.args[0] + "', it is '" + title_ + "'");
   } else if (v == "expect-no-error") {
     if (!error_.empty()) throw Error(where, "an error is shown: " + error_);
   } else if (v == "expect-faces") {

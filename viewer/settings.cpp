@@ -25,6 +25,7 @@ const ToggleEntry kToggles[] = {
     {"legend", &DisplayToggles::legend},       {"compress", &DisplayToggles::compress},
     {"table", &DisplayToggles::table},         {"axes", &DisplayToggles::axes},
     {"face-colors", &DisplayToggles::face_colors}, {"gripper-models", &DisplayToggles::gripper_models},
+    {"frame-time", &DisplayToggles::frame_time},
 };
 
 

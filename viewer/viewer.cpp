@@ -82,7 +82,7 @@ Viewer::Viewer(const ViewerOptions& o) : options_(o) {
   co.backends = {"glfw"};
   co.width = settings_.width;
   co.height = settings_.height;
-  co.title = "DualGrasp viewer";
+  co.title = title_;
   context_ = render::createContext(co);
   window_ = static_cast<GLFWwindow*>(context_->window());
   if (!window_) throw Error("view", "the window backend gave no window");
@@ -203,6 +203,9 @@ void Viewer::pollLoad() {
   char b[64];
   std::snprintf(b, sizeof b, " in %.1f s", out->seconds);
   message_ = "opened " + name + b;
+  // The file name first, so a taskbar or a screenshot of several windows tells them apart.
+  title_ = name + " - DualGrasp viewer";
+  glfwSetWindowTitle(window_, title_.c_str());
   if (!precision.empty()) message_ += "; note: " + precision;
 }
 

@@ -270,6 +270,7 @@ private:
 
   bool show_help_ = false;
   std::string screenshot_path_, ids_path_;
+  std::string title_ = "DualGrasp viewer";  // the window title: the open file's name first
   int screenshot_wait_ = 0;
   double frame_ms_ = 0;  // smoothed work time of a drawn frame
   long long frames_ = 0;

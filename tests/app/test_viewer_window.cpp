@@ -186,6 +186,34 @@ TEST_F(ViewerWindow, PairFilterStepsThroughExactlyThePairsItAdmits) {
   EXPECT_EQ(bad.status, 0) << bad.err;
 }
 
+TEST_F(ViewerWindow, CapturesLeaveOutTheFrameTimeAndTheTitleNamesTheFile) {
+  // The frame-time readout is on (the toggle), yet the screenshot's menu bar right of the menus
+  // (where it is drawn) is one flat colour; the title follows the file and survives a bad open.
+  const std::string comb = kAssets + "fig12-comb.obj";
+  const RunResult r = view("open " + comb + "\ntoggle frame-time on\nwait-frames 5\nscreenshot " + p("m.png") +
+                           "\nexpect-title fig12-comb.obj\n! open " + p("missing.obj") +
+                           "\nexpect-title fig12-comb.obj\nopen " + kModel +
+                           "\nexpect-title fig1-offcentre-notch.obj\n! expect-title fig12-comb\nquit\n");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Png m = readPng(p("m.png"));
+  ASSERT_EQ(m.w, kW);
+  std::set<std::uint32_t> bar;
+  for (int y = 2; y < 16; ++y)
+    for (int x = kW / 2; x < kW - 2; ++x) {
+      const auto* q = m.at(x, y);
+      bar.insert(std::uint32_t(q[0]) << 16 | q[1] << 8 | q[2]);
+    }
+  EXPECT_EQ(bar.size(), 1u) << "text in the menu bar's right half of the screenshot";
+  // The left of the bar does hold text (File, View, Help): the check above can fail.
+  std::set<std::uint32_t> menus;
+  for (int y = 2; y < 16; ++y)
+    for (int x = 2; x < 120; ++x) {
+      const auto* q = m.at(x, y);
+      menus.insert(std::uint32_t(q[0]) << 16 | q[1] << 8 | q[2]);
+    }
+  EXPECT_GT(menus.size(), 2u);
+}
+
 TEST_F(ViewerWindow, GripperModelsAreAnOptionalLayer) {
   const RunResult r = view("open " + kModel + "\nrun-planner\npair 1\npoint 0\nroll 90\nscreenshot-ids " + p("body") +
                            "\ntoggle gripper-models on\nscreenshot-ids " + p("models") + "\nquit\n");

@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <iterator>
 
 #include "viewer/loader.h"
 #include "viewer/planner_job.h"
@@ -14,6 +16,7 @@
 #include "viewer/overlays.h"
 #include "viewer/settings.h"
 #include "viewer/stepping.h"
+#include "viewer/numbers.h"
 #include "core/error.h"
 #include "render/ids.h"
 #include "render/palette.h"
@@ -473,6 +476,122 @@ TEST(ViewerScript, ParsesAndRefusesBadLines) {
   EXPECT_THROW(scriptInt(c, 0), Error);
   c.args = {"nan"};
   EXPECT_THROW(scriptNumber(c, 0), Error);
+}
+
+TEST(ViewerNumbers, NeverMinusZero) {
+  // A face normal's zero component is often −0.0 after a cross product; the tables print num().
+  for (double z : {-0.0, 0.0, -1e-14, 1e-14, -4e-13})
+    for (int prec : {3, 4}) EXPECT_EQ(num(z, prec), "0") << z;
+  EXPECT_EQ(vec(Vec3(-0.0, 1.0, -0.0)), "(0, 1, 0)");
+  EXPECT_EQ(num(-0.5), "-0.5");  // a real negative keeps its sign
+  EXPECT_EQ(num(std::nan("")), "?");
+}
+
+// A hand-made plan: pairs with the sets, faces and valid counts the filter tests against.
+PlanResult filterPlan() {
+  PlanResult r;
+  const struct { int fi, fj; PairSet set; int valid; } rows[] = {
+      {0, 1, PairSet::ch, 3}, {1, 2, PairSet::d, 0}, {2, 3, PairSet::s, 0}, {0, 3, PairSet::s, 5},
+      {3, 4, PairSet::d, 1},  {1, 4, PairSet::ch, 0}};
+  for (const auto& row : rows) {
+    PairResult p;
+    p.fi = row.fi, p.fj = row.fj, p.set = row.set, p.valid_poses = row.valid, p.poses = 8;
+    p.points.resize(2);
+    r.pairs.push_back(p);
+  }
+  for (int k = 0; k < int(r.pairs.size()); ++k)
+    for (int v = 0; v < r.pairs[size_t(k)].valid_poses; ++v) {
+      Grasp g;
+      g.pair = k, g.point = v % 2, g.roll_index = v;
+      r.grasps.push_back(g);
+    }
+  return r;
+}
+
+TEST(ViewerPairFilter, StepsVisitExactlyTheAdmittedPairs) {
+  const PlanResult r = filterPlan();
+  PairFilter valid, s_set, face3, none_pass;
+  valid.valid_only = true;
+  s_set.set = PairSet::s;
+  face3.face = 3;
+  none_pass.set = PairSet::ch;
+  none_pass.face = 3;  // no FPO_ch pair has face 3
+  const std::vector<std::pair<PairFilter, std::vector<int>>> cases = {
+      {PairFilter{}, {0, 1, 2, 3, 4, 5}}, {valid, {0, 3, 4}}, {s_set, {2, 3}}, {face3, {2, 3, 4}}};
+  for (const auto& [f, want] : cases) {
+    EXPECT_EQ(admittedPairs(r, f), want);
+    // Forwards from before the first pair: each admitted pair once, in order, then wrapping.
+    StepState s{-1, 0, 0};
+    for (size_t k = 0; k < 2 * want.size(); ++k) {
+      s = stepPair(r, s, 1, f);
+      EXPECT_EQ(s.pair, want[k % want.size()]);
+      EXPECT_EQ(s.point, 0);
+    }
+    for (size_t k = 1; k <= want.size(); ++k) {
+      s = stepPair(r, s, -1, f);
+      EXPECT_EQ(s.pair, want[(2 * want.size() - 1 - k) % want.size()]);
+    }
+    // Next valid stays on admitted pairs.
+    StepState v{-1, 0, 0};
+    for (int k = 0; k < 12; ++k) {
+      const auto n = nextValidPose(r, {}, v, f);
+      const bool any_valid = std::any_of(want.begin(), want.end(), [&](int p) { return r.pairs[size_t(p)].valid_poses > 0; });
+      ASSERT_EQ(n.has_value(), any_valid);
+      if (!n) break;
+      EXPECT_TRUE(admits(f, r.pairs[size_t(n->pair)]));
+      v = *n;
+    }
+  }
+  // Nothing passes: the step stays where it is and next valid finds nothing.
+  EXPECT_TRUE(admittedPairs(r, none_pass).empty());
+  EXPECT_EQ(stepPair(r, {1, 1, 2}, 1, none_pass).pair, 1);
+  EXPECT_EQ(admittedStep(r, {1, 1, 2}, none_pass).point, 1);
+  EXPECT_FALSE(nextValidPose(r, {}, {0, 0, 0}, none_pass));
+  // Setting a filter moves to the first admitted pair at or after the current one.
+  EXPECT_EQ(admittedStep(r, {5, 1, 0}, valid).pair, 0);
+  EXPECT_EQ(admittedStep(r, {3, 1, 4}, valid).point, 1);  // already admitted: unchanged
+}
+
+// CIE L*a*b* of a display (sRGB) colour, D65: the ΔE*76 distance below is perceptual.
+std::array<double, 3> lab(const render::Color& c) {
+  auto lin = [](double u) { return u <= 0.04045 ? u / 12.92 : std::pow((u + 0.055) / 1.055, 2.4); };
+  const double r = lin(c[0]), g = lin(c[1]), b = lin(c[2]);
+  const double x = (0.4124 * r + 0.3576 * g + 0.1805 * b) / 0.95047, y = 0.2126 * r + 0.7152 * g + 0.0722 * b,
+               z = (0.0193 * r + 0.1192 * g + 0.9505 * b) / 1.08883;
+  auto f = [](double t) { return t > 216.0 / 24389 ? std::cbrt(t) : (24389.0 / 27 * t + 16) / 116; };
+  return {116 * f(y) - 16, 500 * (f(x) - f(y)), 200 * (f(y) - f(z))};
+}
+double deltaE(const render::Color& a, const render::Color& b) {
+  const auto p = lab(a), q = lab(b);
+  return std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]);
+}
+
+TEST(ViewerPalette, FaceColoursStayClearOfTheHighlight) {
+  namespace pal = render::palette;
+  // ΔE*76 ≥ 20: two colours a viewer tells apart at a glance (2.3 is just noticeable).
+  const double kApart = 20;
+  for (const render::Color& c : pal::kFacePalette) {
+    EXPECT_GE(deltaE(c, pal::kHighlight), kApart);
+    EXPECT_GE(deltaE(c, pal::kHighlightFace), kApart);
+    EXPECT_GE(deltaE(c, pal::kPair), kApart);
+    EXPECT_GE(deltaE(c, pal::kFailFace), kApart);
+  }
+  // Neighbouring entries (faces f and f+1) differ too.
+  const size_t n = std::size(pal::kFacePalette);
+  for (size_t k = 0; k < n; ++k) EXPECT_GE(deltaE(pal::kFacePalette[k], pal::kFacePalette[(k + 1) % n]), kApart) << k;
+  // The real view's face-colors draw takes its colours from that palette, and only from it.
+  const DualModel m = loadDualModel(kAssets + "fig12-comb.obj");
+  render::RealSceneOptions o;
+  o.face_colors = true;
+  const render::Scene s = render::buildRealScene(m, {}, o);
+  ASSERT_FALSE(s.opaque.empty());
+  for (const render::TriangleVertex& v : s.opaque) {
+    if (render::idKind(v.id) != render::IdKind::Face) continue;
+    const bool in = std::any_of(std::begin(pal::kFacePalette), std::end(pal::kFacePalette), [&](const render::Color& c) {
+      return c[0] == v.color[0] && c[1] == v.color[1] && c[2] == v.color[2];
+    });
+    ASSERT_TRUE(in) << "face " << render::idIndex(v.id);
+  }
 }
 
 }  // namespace
