@@ -33,7 +33,7 @@ const std::map<std::string, Arity>& verbs() {
       {"open-async", {1, 1, true}},    {"wait-load", {0, 0, false}},   {"cancel-load", {0, 0, false}},
       {"expect-loading", {0, 0, false}}, {"orbit", {2, 2, false}},    {"rotation-mode", {1, 1, false}},
       {"expect-rotation-mode", {1, 1, false}}, {"filter", {1, 2, false}}, {"print-step", {0, 0, false}},
-      {"expect-title", {1, 1, true}},
+      {"expect-title", {1, 1, true}}, {"tap", {1, 1, false}},
   };
   return v;
 }

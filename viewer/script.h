@@ -8,7 +8,8 @@
 //   open-async PATH | wait-load | cancel-load | expect-loading | orbit DX DY |
 //   rotation-mode turntable|arcball | expect-rotation-mode turntable|arcball |
 //   filter valid|set ch|d|s|face F|none (F a face name or id; each adds to the filter, none clears) |
-//   print-step (prints one `step pair=K fi= fj= point= roll=` line on stdout) | expect-title TEXT
+//   print-step (prints one `step pair=K fi= fj= point= roll=` line on stdout) | expect-title TEXT |
+//   tap right|left|up|down|n|[|] (a key press and release before the next frame)
 // `open` waits for the file to load (frames are drawn meanwhile) and fails when it does not;
 // `open-async` goes on at once, `wait-load` waits and prints one `load NAME status= seconds=
 // frames= faces=` line on stdout

@@ -228,6 +228,8 @@ void Viewer::runCommand(const ScriptCommand& c) {
       throw Error(where, "filter valid | filter set ch|d|s | filter face F | filter none");
     }
     setPairFilter(f);
+  } else if (v == "tap") {
+    if (!tapKey(c.args[0])) throw Error(where, "tap: expected right, left, up, down, n, [ or ], got '" + c.args[0] + "'");
   } else if (v == "print-step") {
     needPlan();
     const int fi = step_.pair >= 0 ? plan_->pairs[size_t(step_.pair)].fi : -1;

@@ -100,7 +100,10 @@ Viewer::Viewer(const ViewerOptions& o) : options_(o) {
   });
   glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double, double) { self(w)->onEvent(); });
   glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int, int, int) { self(w)->onEvent(); });
-  glfwSetKeyCallback(window_, [](GLFWwindow* w, int, int, int, int) { self(w)->onEvent(); });
+  glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int) {
+    self(w)->onEvent();
+    self(w)->onKey(key, action);
+  });
   glfwSetCharCallback(window_, [](GLFWwindow* w, unsigned) { self(w)->onEvent(); });
   glfwSetWindowFocusCallback(window_, [](GLFWwindow* w, int) { self(w)->onEvent(); });
   glfwSetCursorEnterCallback(window_, [](GLFWwindow* w, int) { self(w)->onEvent(); });
@@ -660,47 +663,87 @@ std::uint32_t Viewer::pickId(double x, double y) {
   return f.ids.ids.empty() ? 0 : f.ids.ids[0];
 }
 
+void Viewer::onKey(int key, int action) {
+  if (action == GLFW_PRESS || action == GLFW_REPEAT) key_presses_.push_back({key, action == GLFW_REPEAT});
+}
+
+bool Viewer::tapKey(const std::string& name) {
+  static const std::pair<const char*, int> keys[] = {{"right", GLFW_KEY_RIGHT}, {"left", GLFW_KEY_LEFT}, {"up", GLFW_KEY_UP},
+                                                     {"down", GLFW_KEY_DOWN},   {"n", GLFW_KEY_N},       {"[", GLFW_KEY_LEFT_BRACKET},
+                                                     {"]", GLFW_KEY_RIGHT_BRACKET}};
+  for (const auto& [n, key] : keys)
+    if (name == n) {
+      // What GLFW does when a press and its release arrive in one poll: both through the
+      // installed callback (ImGui's, which chains to ours) before the next frame.
+      ImGui_ImplGlfw_KeyCallback(window_, key, glfwGetKeyScancode(key), GLFW_PRESS, 0);
+      ImGui_ImplGlfw_KeyCallback(window_, key, glfwGetKeyScancode(key), GLFW_RELEASE, 0);
+      return true;
+    }
+  return false;
+}
+
 void Viewer::handleKeys() {
-  const ImGuiIO& io = ImGui::GetIO();
-  if (io.WantTextInput) return;
-  auto pressed = [](int key) { return ImGui::IsKeyPressed(key, true); };
+  // Events, not key state: ImGui 1.86's IsKeyPressed reads io.KeysDown, which the GLFW backend
+  // sets on press and clears on release, so a tap shorter than a frame (both events in one
+  // poll) never showed as pressed. The queue keeps every press and auto-repeat in order.
+  std::vector<KeyPress> presses;
+  presses.swap(key_presses_);
+  if (ImGui::GetIO().WantTextInput) return;  // typing into a field
+  for (const KeyPress& p : presses) onKeyPress(p.key, p.repeat);
+}
+
+void Viewer::onKeyPress(int key, bool repeat) {
   const bool have = planMatchesModel();
-  if (have && pressed(GLFW_KEY_RIGHT)) setStep(stepPair(*plan_, step_, 1, pair_filter_));
-  if (have && pressed(GLFW_KEY_LEFT)) setStep(stepPair(*plan_, step_, -1, pair_filter_));
-  if (have && pressed(GLFW_KEY_DOWN)) setStep(stepPoint(*plan_, step_, 1));
-  if (have && pressed(GLFW_KEY_UP)) setStep(stepPoint(*plan_, step_, -1));
-  if (have && pressed(GLFW_KEY_RIGHT_BRACKET)) setStep(stepRoll(plan_options_, step_, 1));
-  if (have && pressed(GLFW_KEY_LEFT_BRACKET)) setStep(stepRoll(plan_options_, step_, -1));
-  if (have && pressed(GLFW_KEY_N))
-    if (auto s = nextValidPose(*plan_, plan_options_, step_, pair_filter_)) setStep(*s);
-  if (ImGui::IsKeyPressed(GLFW_KEY_SPACE, false)) playing_ = have && !playing_;
-  if (ImGui::IsKeyPressed(GLFW_KEY_F, false)) fit();
-  if (ImGui::IsKeyPressed(GLFW_KEY_S, false)) {
-    char name[64];
-    const std::time_t t = std::time(nullptr);
-    std::strftime(name, sizeof name, "dualgrasp-%Y%m%d-%H%M%S.png", std::localtime(&t));
-    screenshot_path_ = name;
-    screenshot_wait_ = 0;
+  // The step keys repeat while held; the others act once per press.
+  switch (key) {
+    case GLFW_KEY_RIGHT: if (have) setStep(stepPair(*plan_, step_, 1, pair_filter_)); return;
+    case GLFW_KEY_LEFT: if (have) setStep(stepPair(*plan_, step_, -1, pair_filter_)); return;
+    case GLFW_KEY_DOWN: if (have) setStep(stepPoint(*plan_, step_, 1)); return;
+    case GLFW_KEY_UP: if (have) setStep(stepPoint(*plan_, step_, -1)); return;
+    case GLFW_KEY_RIGHT_BRACKET: if (have) setStep(stepRoll(plan_options_, step_, 1)); return;
+    case GLFW_KEY_LEFT_BRACKET: if (have) setStep(stepRoll(plan_options_, step_, -1)); return;
+    case GLFW_KEY_N:
+      if (have)
+        if (auto s = nextValidPose(*plan_, plan_options_, step_, pair_filter_)) setStep(*s);
+      return;
+    default: break;
   }
-  if (ImGui::IsKeyPressed(GLFW_KEY_O, false)) focus_open_ = true;
-  if (ImGui::IsKeyPressed(GLFW_KEY_H, false)) show_help_ = !show_help_;
-  if (ImGui::IsKeyPressed(GLFW_KEY_R, false) && model_ && !job_.running()) startPlanner();
-  if (ImGui::IsKeyPressed(GLFW_KEY_B, false))
-    setRotationMode(settings_.rotation_mode == render::RotationMode::arcball ? render::RotationMode::turntable
-                                                                             : render::RotationMode::arcball);
-  if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) {
-    if (show_help_) show_help_ = false;
-    else if (loader_.pending()) cancelLoad();
-    else if (job_.running()) job_.cancel();
-    else error_.clear(), selected_ = {};
+  if (repeat) return;
+  switch (key) {
+    case GLFW_KEY_SPACE: playing_ = have && !playing_; break;
+    case GLFW_KEY_F: fit(); break;
+    case GLFW_KEY_S: {
+      char name[64];
+      const std::time_t t = std::time(nullptr);
+      std::strftime(name, sizeof name, "dualgrasp-%Y%m%d-%H%M%S.png", std::localtime(&t));
+      screenshot_path_ = name;
+      screenshot_wait_ = 0;
+      break;
+    }
+    case GLFW_KEY_O: focus_open_ = true; break;
+    case GLFW_KEY_H: show_help_ = !show_help_; break;
+    case GLFW_KEY_R:
+      if (model_ && !job_.running()) startPlanner();
+      break;
+    case GLFW_KEY_B:
+      setRotationMode(settings_.rotation_mode == render::RotationMode::arcball ? render::RotationMode::turntable
+                                                                               : render::RotationMode::arcball);
+      break;
+    case GLFW_KEY_ESCAPE:
+      if (show_help_) show_help_ = false;
+      else if (loader_.pending()) cancelLoad();
+      else if (job_.running()) job_.cancel();
+      else error_.clear(), selected_ = {};
+      break;
+    // Canonical views: 1 front (−z… looking along −z), 2 right side, 3 top, 4 back, 0 the default.
+    // In arcball mode they set the same views (no roll).
+    case GLFW_KEY_1: setView(0, 0); break;
+    case GLFW_KEY_2: setView(90, 0); break;
+    case GLFW_KEY_3: setView(0, 89); break;
+    case GLFW_KEY_4: setView(180, 0); break;
+    case GLFW_KEY_0: setView(render::Rotation{}.azimuth_deg, render::Rotation{}.elevation_deg); break;
+    default: break;
   }
-  // Canonical views: 1 front (−z… looking along −z), 2 right side, 3 top, 4 back, 0 the default.
-  // In arcball mode they set the same views (no roll).
-  if (ImGui::IsKeyPressed(GLFW_KEY_1, false)) setView(0, 0);
-  if (ImGui::IsKeyPressed(GLFW_KEY_2, false)) setView(90, 0);
-  if (ImGui::IsKeyPressed(GLFW_KEY_3, false)) setView(0, 89);
-  if (ImGui::IsKeyPressed(GLFW_KEY_4, false)) setView(180, 0);
-  if (ImGui::IsKeyPressed(GLFW_KEY_0, false)) setView(render::Rotation{}.azimuth_deg, render::Rotation{}.elevation_deg);
 }
 
 // ---- the frame ------------------------------------------------------------------------------

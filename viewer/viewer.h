@@ -67,6 +67,12 @@ public:
   void onScroll(double dy);
   void onDrop(const std::string& path);
   void onEvent() { ++events_; }  // any input or window event: draw the next frames
+  // A key event from GLFW's callback: presses (and auto-repeats) are queued for handleKeys, so
+  // a tap whose press and release both arrive before the next frame still counts.
+  void onKey(int key, int action);
+  // A press and release of the key `name` (right, left, up, down, n, [, ]) delivered before the
+  // next frame, as a tap shorter than a frame arrives (script `tap`); false for another name.
+  bool tapKey(const std::string& name);
 
 private:
   // ---- model, gripper, planner (viewer.cpp)
@@ -101,6 +107,7 @@ private:
   std::uint32_t pickId(double x, double y);   // render id under the cursor (window coordinates)
   void handleMouse();
   void handleKeys();
+  void onKeyPress(int key, bool repeat);  // one key press (or auto-repeat) outside a text field
   std::vector<double> viewKey() const;
   void renderFrame();
   void takeScreenshot(const std::string& path);
@@ -225,6 +232,11 @@ private:
   bool ui_in_resolved_ = false;  // the last render drew the panels into it (screenshots)
   std::vector<double> last_key_;
   long long events_ = 0, events_seen_ = 0;
+  struct KeyPress {
+    int key = 0;
+    bool repeat = false;  // an auto-repeat of a held key
+  };
+  std::vector<KeyPress> key_presses_;  // since the last frame, in order (onKey)
   int wake_frames_ = 0;          // frames still to draw after the last event
   std::string gl_renderer_;
   bool software_gl_ = false;     // llvmpipe and the like (softwareRenderer)

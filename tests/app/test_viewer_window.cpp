@@ -214,6 +214,25 @@ TEST_F(ViewerWindow, CapturesLeaveOutTheFrameTimeAndTheTitleNamesTheFile) {
   EXPECT_GT(menus.size(), 2u);
 }
 
+TEST_F(ViewerWindow, AKeyTapShorterThanAFrameIsNotLost) {
+  // `tap` delivers a press and its release before the next frame (a 30 ms tap while a frame takes
+  // longer): each tap moves the step once, as the arrow keys and [ ] promise.
+  const std::string comb = kAssets + "fig12-comb.obj";
+  const RunResult r = view("open " + comb + "\nrun-planner\npair 0\ntap right\nprint-step\ntap right\nprint-step\n"
+                           "tap down\nprint-step\ntap ]\nprint-step\ntap left\nprint-step\n! tap q\nquit\n");
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::vector<std::array<int, 3>> got;  // pair, point, roll
+  std::istringstream in(r.out);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::array<int, 3> s{};
+    int fi = 0, fj = 0;
+    if (std::sscanf(line.c_str(), "step pair=%d fi=%d fj=%d point=%d roll=%d", &s[0], &fi, &fj, &s[1], &s[2]) == 5) got.push_back(s);
+  }
+  const std::vector<std::array<int, 3>> want = {{1, 0, 0}, {2, 0, 0}, {2, 1, 0}, {2, 1, 1}, {1, 0, 0}};
+  EXPECT_EQ(got, want) << r.out;
+}
+
 TEST_F(ViewerWindow, GripperModelsAreAnOptionalLayer) {
   const RunResult r = view("open " + kModel + "\nrun-planner\npair 1\npoint 0\nroll 90\nscreenshot-ids " + p("body") +
                            "\ntoggle gripper-models on\nscreenshot-ids " + p("models") + "\nquit\n");
