@@ -10,7 +10,9 @@
 #include <numeric>
 
 #include "viewer/viewer.h"
+#include "viewer/numbers.h"
 #include "core/error.h"
+#include "core/feature_names.h"
 
 namespace dg::viewer {
 
@@ -133,7 +135,12 @@ void Viewer::drawMenu() {
     ImGui::EndMenu();
   }
   ImGui::SameLine(ImGui::GetWindowWidth() - 330 * ui_scale_);
-  ImGui::TextColored(kDim, "%s  %.1f ms/frame", loader_.pending() ? "loading..." : job_.running() ? "planning..." : "", frame_ms_);
+  // The frame time says how this machine draws, not what the model is: a capture leaves it out,
+  // so screenshots of the same state agree from one machine to the next.
+  const bool frame_time = settings_.display.frame_time && screenshot_path_.empty();
+  const char* busy = loader_.pending() ? "loading..." : job_.running() ? "planning..." : "";
+  if (frame_time) ImGui::TextColored(kDim, "%s  %.1f ms/frame", busy, frame_ms_);
+  else ImGui::TextColored(kDim, "%s", busy);
   ImGui::EndMainMenuBar();
 }
 
@@ -224,11 +231,11 @@ void Viewer::panelTables() {
           if (ImGui::IsItemHovered()) table_hover_ = Link{f, -1, -1};
           ImGui::PopID();
           ImGui::TableNextColumn();
-          ImGui::Text("(%.3g, %.3g, %.3g)", x.dual.x(), x.dual.y(), x.dual.z());
+          ImGui::TextUnformatted(vec(x.dual).c_str());  // num: no "-0"
           ImGui::TableNextColumn();
           ImGui::TextColored(x.sign > 0 ? kGood : kBad, "%s", x.sign > 0 ? "+" : "-");
           ImGui::TableNextColumn();
-          ImGui::Text("%.4g", planeDistance(x.dual));
+          ImGui::TextUnformatted(num(planeDistance(x.dual), 4).c_str());
           ImGui::TableNextColumn();
           ImGui::Text("%s", x.on_hull ? "yes" : "");
         }
@@ -274,7 +281,7 @@ void Viewer::panelTables() {
           if (ImGui::IsItemHovered()) table_hover_ = Link{-1, v, -1};
           ImGui::PopID();
           ImGui::TableNextColumn();
-          ImGui::Text("(%.3g, %.3g, %.3g)", x.position.x(), x.position.y(), x.position.z());
+          ImGui::TextUnformatted(vec(x.position).c_str());
           ImGui::TableNextColumn();
           std::string fs;
           for (int f : x.faces) fs += (fs.empty() ? "" : " ") + faceLabel(m, f);
@@ -458,10 +465,13 @@ void Viewer::panelPairs() {
     for (const char* c : {"#", "pair", "set", "width", "rank", "overlap", "valid"}) ImGui::TableSetupColumn(c);
     ImGui::TableSetupScrollFreeze(0, 1);
     ImGui::TableHeadersRow();
+    // The rows the step panel's filter admits, so the table and the step controls agree.
+    const std::vector<int> rows = admittedPairs(*plan_, pair_filter_);
     ImGuiListClipper clip;
-    clip.Begin(int(plan_->pairs.size()));
+    clip.Begin(int(rows.size()));
     while (clip.Step())
-      for (int k = clip.DisplayStart; k < clip.DisplayEnd; ++k) {
+      for (int row = clip.DisplayStart; row < clip.DisplayEnd; ++row) {
+        const int k = rows[size_t(row)];
         const PairResult& p = plan_->pairs[size_t(k)];
         ImGui::TableNextRow();
         ImGui::TableNextColumn();
@@ -489,9 +499,10 @@ void Viewer::panelStep() {
   if (!planMatchesModel() || step_.pair < 0 || !ImGui::CollapsingHeader("Step", ImGuiTreeNodeFlags_DefaultOpen)) return;
   const PairResult& p = plan_->pairs[size_t(step_.pair)];
   ImGui::Text("pair %d of %zu: %s-%s", step_.pair, plan_->pairs.size(), faceLabel(*model_, p.fi).c_str(), faceLabel(*model_, p.fj).c_str());
-  if (ImGui::ArrowButton("pp", ImGuiDir_Left)) setStep(stepPair(*plan_, step_, -1));
+  panelPairFilter();
+  if (ImGui::ArrowButton("pp", ImGuiDir_Left)) setStep(stepPair(*plan_, step_, -1, pair_filter_));
   ImGui::SameLine();
-  if (ImGui::ArrowButton("np", ImGuiDir_Right)) setStep(stepPair(*plan_, step_, 1));
+  if (ImGui::ArrowButton("np", ImGuiDir_Right)) setStep(stepPair(*plan_, step_, 1, pair_filter_));
   ImGui::SameLine();
   ImGui::Text("pair");
   ImGui::SameLine();
@@ -502,10 +513,11 @@ void Viewer::panelStep() {
   ImGui::Text("point %d of %zu", step_.point, p.points.size());
   int roll = step_.roll;
   const int n = std::max(1, plan_options_.rolls);
-  char fmt[48];
-  std::snprintf(fmt, sizeof fmt, "%%d = %.4g deg", rollDegrees(roll, n));
-  ImGui::SetNextItemWidth(panel_w_ * 0.55f);
-  if (ImGui::SliderInt("roll", &roll, 0, n - 1, fmt)) setStep({step_.pair, step_.point, roll});
+  // The value beside the slider, not in it, where the grab would cover it.
+  ImGui::SetNextItemWidth(panel_w_ * 0.45f);
+  if (ImGui::SliderInt("##roll", &roll, 0, n - 1, "")) setStep({step_.pair, step_.point, roll});
+  ImGui::SameLine();
+  ImGui::Text("roll %d = %s deg", step_.roll, num(rollDegrees(step_.roll, n), 4).c_str());
   if (ImGui::Button("[")) setStep(stepRoll(plan_options_, step_, -1));
   ImGui::SameLine();
   if (ImGui::Button("]")) setStep(stepRoll(plan_options_, step_, 1));
@@ -513,8 +525,42 @@ void Viewer::panelStep() {
   if (ImGui::Button(playing_ ? "Pause (space)" : "Play (space)")) playing_ = !playing_;
   ImGui::SameLine();
   if (ImGui::Button("Next valid (N)"))
-    if (auto s = nextValidPose(*plan_, plan_options_, step_)) setStep(*s);
+    if (auto s = nextValidPose(*plan_, plan_options_, step_, pair_filter_)) setStep(*s);
   drawRollDiagram();
+}
+
+void Viewer::panelPairFilter() {
+  // Valid only, one FPO set (§7.1.2), one face: the step controls and the pairs table show only
+  // the pairs that pass all that are set.
+  PairFilter f = pair_filter_;
+  bool changed = ImGui::Checkbox("valid only", &f.valid_only);
+  ImGui::SameLine();
+  const char* sets[] = {"any set", "FPO_ch", "FPO_d", "FPO_s"};
+  int set = f.set ? int(*f.set) + 1 : 0;
+  ImGui::SetNextItemWidth(panel_w_ * 0.22f);
+  if (ImGui::Combo("##set", &set, sets, 4)) {
+    f.set = set == 0 ? std::nullopt : std::optional<PairSet>(PairSet(set - 1));
+    changed = true;
+  }
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(panel_w_ * 0.16f);
+  if (ImGui::InputTextWithHint("face##filter", "any", filter_face_text_, sizeof filter_face_text_,
+                               ImGuiInputTextFlags_EnterReturnsTrue)) {
+    const std::string t = filter_face_text_;
+    const int k = t.empty() ? -1 : findFace(*model_, t);
+    if (t.empty() || k >= 0) {
+      f.face = k;
+      changed = true;
+    } else {
+      message_ = "pair filter: no face '" + t + "' (a face name or id)";
+    }
+  }
+  if (changed) setPairFilter(f);
+  if (pair_filter_.any()) {
+    const size_t n = admittedPairs(*plan_, pair_filter_).size();
+    ImGui::TextColored(n ? kDim : kBad, "%zu of %zu pairs pass: %s", n, plan_->pairs.size(),
+                       describe(pair_filter_, *model_).c_str());
+  }
 }
 
 void Viewer::drawRollDiagram() {
