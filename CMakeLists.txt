@@ -66,6 +66,9 @@ if(NOT DUALGRASP_CORE_ONLY)
   pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
   pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
   pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+  # Animated WebP (render/animation.h): the encoder in libwebpmux, the decoder (tests) in libwebpdemux.
+  pkg_check_modules(WEBPMUX REQUIRED IMPORTED_TARGET libwebpmux)
+  pkg_check_modules(WEBPDEMUX REQUIRED IMPORTED_TARGET libwebpdemux)
 
   # ---- shaders/ embedded into the binary: shaders/*.glsl -> generated C++ table ----
   file(GLOB SHADER_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/shaders/*.glsl)
@@ -80,7 +83,7 @@ if(NOT DUALGRASP_CORE_ONLY)
   file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/render/*.cpp)
   add_library(dualgrasp_render STATIC ${RENDER_SOURCES} ${SHADER_CPP})
   target_link_libraries(dualgrasp_render PUBLIC dualgrasp_core PkgConfig::EPOXY PkgConfig::EGL
-                        glfw PkgConfig::STB)
+                        glfw PkgConfig::STB PRIVATE PkgConfig::WEBPMUX)
   dg_layer_includes(dualgrasp_render render)
 
   # ---- viewer: the interactive viewer (the only layer with ImGui and GLFW input) ----

@@ -12,5 +12,6 @@ void addSnapshotCommand(CLI::App& root);
 void addBenchCommand(CLI::App& root);     // dualgrasp bench model: import vs build time, memory
 void addViewCommand(CLI::App& root);  // dualgrasp view: the interactive viewer
 void addFiguresCommand(CLI::App& root);  // dualgrasp figures: the thesis figures as PNGs
+void addAnimateCommand(CLI::App& root);  // dualgrasp animate: a PNG sequence and an animated WebP
 
 }  // namespace dg::app

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   dg::app::addBenchCommand(root);
   dg::app::addViewCommand(root);
   dg::app::addFiguresCommand(root);
+  dg::app::addAnimateCommand(root);
   try {
     root.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

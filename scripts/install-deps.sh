@@ -7,6 +7,7 @@ pkgs=(
   build-essential cmake pkg-config
   libeigen3-dev libassimp-dev libqhull-dev libboost-dev
   libimgui-dev libglfw3-dev libegl-dev libepoxy-dev libgl-dev libstb-dev
+  libwebp-dev  # animated WebP (dualgrasp animate)
   fonts-dejavu-core  # the snapshot text (render/font.h; without it a bitmap font stands in)
   libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
   libegl-mesa0 libgl1-mesa-dri
@@ -16,7 +17,7 @@ pkgs=(
 if [ "${1:-}" = --run ]; then
   pkgs=(build-essential cmake pkg-config
         libeigen3-dev libassimp-dev libqhull-dev libboost-dev
-        libimgui-dev libglfw3-dev libegl-dev libepoxy-dev libgl-dev libstb-dev
+        libimgui-dev libglfw3-dev libegl-dev libepoxy-dev libgl-dev libstb-dev libwebp-dev
         libcli11-dev nlohmann-json3-dev libegl-mesa0 libgl1-mesa-dri)
 fi
 if [ "${1:-}" = --fuzz ]; then
