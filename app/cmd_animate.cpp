@@ -20,7 +20,6 @@
 #include "core/error.h"
 #include "core/output_file.h"
 #include "render/animation.h"
-#include "render/camera.h"
 #include "render/image.h"
 
 namespace dg::app {
@@ -126,20 +125,18 @@ void addAnimateCommand(CLI::App& root) {
         from = arc->first, to = arc->second;
       }
       frames = rollSweepFrames(base, from, to, n);
-      // One camera for the whole sweep: the real view fitted to the largest frame (the gripper
+      // One camera for the whole sweep: each view fitted to its largest frame (the gripper
       // reaches further at some rolls than at others), so the object keeps its size on screen.
-      if (!base.options.distance && base.options.view != render::ViewMode::Dual) {
-        double radius = 0;
-        for (SnapshotState f : frames) {
-          f.options.view = render::ViewMode::Real;  // only the real scene is needed here
-          const PreparedSnapshot p = prepareSnapshot(f, model, [&](const DualModel&, const GripperParams&) { return plan; });
-          radius = std::max(radius, p.scenes.real->radius);
-        }
-        const render::SnapshotOptions& o = base.options;
-        const int w = o.view == render::ViewMode::Both ? o.width / 2 : o.width;
-        const double d =
-            render::fitCamera(o.rotation, radius, double(w) / o.height, o.real_zoom, 30, o.orthographic).distance;
-        for (SnapshotState& f : frames) f.options.distance = d;
+      // Costs each frame's scenes once more (CPU).
+      double real = 0, dual = 0;
+      for (const SnapshotState& f : frames) {
+        const PreparedSnapshot p = prepareSnapshot(f, model, [&](const DualModel&, const GripperParams&) { return plan; });
+        if (p.scenes.real) real = std::max(real, p.scenes.real->radius);
+        if (p.scenes.dual) dual = std::max(dual, p.scenes.dual->radius);
+      }
+      for (SnapshotState& f : frames) {
+        if (real > 0) f.fit_real = real;
+        if (dual > 0) f.fit_dual = dual;
       }
     } else if (!a->origin_path.empty()) {
       const auto colon = a->origin_path.find(':');

@@ -325,6 +325,8 @@ PreparedSnapshot prepareSnapshot(const SnapshotState& s, std::shared_ptr<const D
   // Highlights first: they are part of the scenes.
   parseHighlights(s.highlight, m, overlay);
   p.scenes = render::buildSnapshotScenes(m, overlay, s.options);
+  if (s.fit_real && p.scenes.real) p.scenes.real->radius = *s.fit_real;
+  if (s.fit_dual && p.scenes.dual) p.scenes.dual->radius = *s.fit_dual;
   if (times) times->scenes = msSince(t);
   return p;
 }

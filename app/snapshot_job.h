@@ -48,6 +48,10 @@ struct SnapshotState {
   GripperChoice gripper;
   std::vector<std::string> highlight;
   bool info_box = false;
+  // Fit each view to this radius about the origin (model units) instead of its scene's own:
+  // the frames of one animation share one camera (and one legend placement rule), so the
+  // object keeps its size while the gripper's reach changes. Unset: the scene's radius.
+  std::optional<double> fit_real, fit_dual;
 };
 
 // Adds every snapshot option except FILE and -o to `cmd`, bound to `args` (snapshot, animate).

@@ -61,7 +61,8 @@ std::vector<fs::path> framePngs(const fs::path& dir) {
 TEST(Animate, OrbitDecodesToTheFramesAskedForEachEqualToItsPng) {
   TempDir dir;
   const fs::path out = dir.path / "orbit";
-  const RunResult r = runDualgrasp("animate " + kFig1 + " --orbit 360 --frames 5 --size 200x100 -o " + out.string());
+  const RunResult r = runDualgrasp("animate " + kFig1 + " --orbit 360 --frames 5 --size 200x100 --camera 10,20 -o " +
+                                   out.string());
   ASSERT_EQ(r.status, 0) << r.err;
   const std::vector<fs::path> pngs = framePngs(out);
   ASSERT_EQ(pngs.size(), 5u);
@@ -85,13 +86,18 @@ TEST(Animate, OrbitDecodesToTheFramesAskedForEachEqualToItsPng) {
     stbi_image_free(px);
     EXPECT_EQ(differ, 0u) << "frame " << k + 1 << " of the WebP differs from its PNG";
   }
-  // The camera moves: neighbouring frames differ.
+  // The camera moves: neighbouring frames differ; frame 2 (azimuth 10 + 72) is the single
+  // snapshot from there.
   EXPECT_NE(readFile(pngs[0]), readFile(pngs[1]));
+  const std::string single = (dir.path / "single.png").string();
+  const RunResult one = runDualgrasp("snapshot " + kFig1 + " --size 200x100 --camera 82,20 -o " + single);
+  ASSERT_EQ(one.status, 0) << one.err;
+  EXPECT_TRUE(readFile(pngs[1]) == readFile(single)) << "frame 2 is not the snapshot at azimuth 82";
 }
 
 TEST(Animate, RollSweepFramesAreTheSingleSnapshotsAndRepeatByteForByte) {
   TempDir dir;
-  const std::string args = "animate " + kFig1 + " --pair 0 --roll-sweep --roll-range 0,90 --frames 4 --size 240x120 --camera 30,25,250";
+  const std::string args = "animate " + kFig1 + " --pair 0 --roll-sweep --roll-range 0,90 --frames 4 --size 240x120";
   const fs::path one = dir.path / "one", two = dir.path / "two";
   RunResult r = runDualgrasp(args + " -o " + one.string());
   ASSERT_EQ(r.status, 0) << r.err;
@@ -104,12 +110,8 @@ TEST(Animate, RollSweepFramesAreTheSingleSnapshotsAndRepeatByteForByte) {
     EXPECT_TRUE(readFile(one / name) == readFile(two / name)) << name << " differs between runs";
   }
   EXPECT_EQ(decodeWebp(readFile(one / "animation.webp")).frames, 4);
-  // Frame 3 of rolls 0, 30, 60, 90 is the snapshot at roll 60 (the camera distance given: a
-  // sweep otherwise fits one camera to all its frames).
-  const std::string single = (dir.path / "single.png").string();
-  r = runDualgrasp("snapshot " + kFig1 + " --pair 0 --roll 60 --size 240x120 --camera 30,25,250 -o " + single);
-  ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_TRUE(readFile(one / "frame-0003.png") == readFile(single)) << "frame 3 is not the snapshot at roll 60";
+  // The gripper turns: the first and last frames differ.
+  EXPECT_NE(readFile(one / "frame-0001.png"), readFile(one / "frame-0004.png"));
 }
 
 TEST(Animate, OriginPathRebuildsTheModelAtEachFrame) {
