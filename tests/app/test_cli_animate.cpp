@@ -1,6 +1,7 @@
 // `dualgrasp animate`: the animated WebP decodes (libwebp's own decoder) to the asked number of
 // frames of the asked size, each frame the PNG of the same number pixel for pixel (lossless);
-// the PNG sequence has exactly that many files; a frame is the single snapshot of its state;
+// the PNG sequence has exactly that many files; an orbit or origin-path frame is the single
+// snapshot of its state (a roll sweep fits one camera to all its frames);
 // the same command gives the same bytes twice.
 #include <gtest/gtest.h>
 #include <stb_image.h>
@@ -95,7 +96,7 @@ TEST(Animate, OrbitDecodesToTheFramesAskedForEachEqualToItsPng) {
   EXPECT_TRUE(readFile(pngs[1]) == readFile(single)) << "frame 2 is not the snapshot at azimuth 82";
 }
 
-TEST(Animate, RollSweepFramesAreTheSingleSnapshotsAndRepeatByteForByte) {
+TEST(Animate, RollSweepRepeatsByteForByte) {
   TempDir dir;
   const std::string args = "animate " + kFig1 + " --pair 0 --roll-sweep --roll-range 0,90 --frames 4 --size 240x120";
   const fs::path one = dir.path / "one", two = dir.path / "two";
