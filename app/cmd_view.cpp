@@ -1,4 +1,4 @@
-// `dualgrasp view [FILE] [--script FILE] [--gripper G] [--unit U] [--size WxH] [--no-settings]`:
+// `dualgrasp view [FILE] [--script FILE] [--lesson FILE] [--gripper G] [--unit U] [--size WxH] [--no-settings]`:
 // the interactive viewer (viewer/viewer.h). With --script the commands run in the real window
 // and the exit status says whether every one met its expectation.
 #include <cstdlib>
@@ -22,6 +22,7 @@ void addViewCommand(CLI::App& root) {
   CLI::App* cmd = root.add_subcommand("view", "Interactive viewer: real and dual views, planner, step and validity panels");
   cmd->add_option("FILE", a->o.file, "Mesh file to open");
   cmd->add_option("--script", a->o.script, "Run the commands in FILE (one per line) in the window, then exit");
+  cmd->add_option("--lesson", a->o.lesson, "Open the lesson FILE (docs/LESSONS.md) at its first step");
   cmd->add_option("--gripper", a->o.gripper, "Gripper preset or JSON file (default: scaled to the object)");
   cmd->add_option("--unit", a->o.unit, "The mesh's length unit: mm, cm, m, in");
   cmd->add_option("--size", a->size, "Window size WxH (screen coordinates)");

@@ -87,6 +87,7 @@ void Viewer::drawUi() {
   panelOrigin();
   ImGui::End();
   drawViewOverlays();
+  drawLessonBar();
   if (show_help_) drawHelp();
 }
 
@@ -128,6 +129,21 @@ void Viewer::drawMenu() {
       bool* b = findToggle(settings_.display, n);
       if (ImGui::MenuItem(n.c_str(), nullptr, b)) scenes_dirty_ = true, radius_valid_ = false;
     }
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Lessons")) {
+    for (const std::string& l : bundledLessons())
+      if (ImGui::MenuItem(fs::path(l).stem().c_str())) {
+        try {
+          openLesson(readLesson(l));
+        } catch (const std::exception& e) {
+          error_ = e.what();
+        }
+      }
+    ImGui::Separator();
+    if (ImGui::MenuItem("Next step", "PgDn", false, lesson_.has_value())) lessonGo(lesson_target_ + 1);
+    if (ImGui::MenuItem("Previous step", "PgUp", false, lesson_.has_value())) lessonGo(lesson_target_ - 1);
+    if (ImGui::MenuItem("Close lesson", nullptr, false, lesson_.has_value())) closeLesson();
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Help")) {
@@ -726,7 +742,9 @@ void Viewer::drawHelp() {
       {"hover", "face <-> dual point, vertex <-> dual face, edge <-> dual edge"},
       {"drag the grey bar", "move the split between the views"},
       {"drop a file", "open it (loads in the background; the old model stays until then)"},
-      {"Left / Right", "previous / next pair"},
+      {"Left / Right", "previous / next pair (with a lesson open: previous / next step)"},
+      {"PgUp / PgDn", "previous / next lesson step (a presentation clicker)"},
+      {"Shift+Left / Right", "previous / next pair while a lesson is open"},
       {"Up / Down", "previous / next grasp point"},
       {"[ / ]", "previous / next roll"},
       {"space", "play the roll sweep"},
@@ -749,6 +767,75 @@ void Viewer::drawHelp() {
     }
     ImGui::EndTable();
   }
+  ImGui::End();
+}
+
+void Viewer::drawLessonBar() {
+  if (!lesson_) {
+    caption_box_ = caption_text_ = {};
+    return;
+  }
+  // Across both views at the bottom of the window; the views end above it (layout).
+  const ImGuiIO& io = ImGui::GetIO();
+  const float x0 = views_[0].rect[0], w = views_[1].rect[0] + views_[1].rect[2] - x0;
+  ImGui::SetNextWindowPos(ImVec2(x0, io.DisplaySize.y), ImGuiCond_Always, ImVec2(0, 1));
+  ImGui::SetNextWindowSize(ImVec2(w, 0), ImGuiCond_Always);  // height: fitted to the caption
+  ImGui::Begin("##lesson", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
+                                       ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav |
+                                       ImGuiWindowFlags_NoBringToFrontOnFocus);
+  const int n = int(lesson_->steps.size());
+  const int shown = std::max(0, lesson_step_);
+  const LessonStep& st = lesson_->steps[size_t(shown)];
+  ImGui::TextColored(kDim, "%s", lesson_->title.c_str());
+  ImGui::SameLine();
+  ImGui::Text("  step %d / %d", shown + 1, n);
+  if (!st.title.empty() && shown > 0) {
+    ImGui::SameLine();
+    ImGui::TextColored(kGood, "  %s", st.title.c_str());
+  }
+  // The buttons at the right end of the first line.
+  const float bw = ImGui::CalcTextSize("< Previous (PgUp)Next (PgDn) >Close").x + 6 * ImGui::GetStyle().FramePadding.x +
+                   3 * ImGui::GetStyle().ItemSpacing.x;
+  ImGui::SameLine(std::max(ImGui::GetCursorPosX(), ImGui::GetWindowContentRegionMax().x - bw));
+  if (ImGui::Button("< Previous (PgUp)")) lessonGo(lesson_target_ - 1);
+  ImGui::SameLine();
+  if (ImGui::Button("Next (PgDn) >")) lessonGo(lesson_target_ + 1);
+  ImGui::SameLine();
+  if (ImGui::Button("Close")) {
+    closeLesson();
+    ImGui::End();
+    return;
+  }
+  // The caption, in as large a type as fits in 42 % of the window's height.
+  const float wrap = ImGui::GetContentRegionAvail().x;
+  std::vector<std::string> paragraphs;
+  for (size_t a = 0; a <= st.caption.size();) {
+    const size_t b = std::min(st.caption.find('\n', a), st.caption.size());
+    paragraphs.push_back(st.caption.substr(a, b - a));
+    a = b + 1;
+  }
+  auto height = [&] {
+    float h = 0;
+    for (const std::string& p : paragraphs) h += ImGui::CalcTextSize(p.c_str(), nullptr, false, wrap).y + ImGui::GetStyle().ItemSpacing.y;
+    return h;
+  };
+  float scale = 1;
+  ImGui::SetWindowFontScale(scale);
+  while (scale > 0.5f && height() > 0.42f * io.DisplaySize.y) ImGui::SetWindowFontScale(scale -= 0.05f);
+  ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + wrap);
+  ImVec2 lo(1e9f, 1e9f), hi(-1e9f, -1e9f);
+  for (const std::string& p : paragraphs) {
+    ImGui::TextUnformatted(p.c_str());
+    const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+    lo = ImVec2(std::min(lo.x, a.x), std::min(lo.y, a.y));
+    hi = ImVec2(std::max(hi.x, b.x), std::max(hi.y, b.y));
+  }
+  ImGui::PopTextWrapPos();
+  ImGui::SetWindowFontScale(1);
+  const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+  caption_box_ = {pos.x, pos.y, size.x, size.y};
+  caption_text_ = {lo.x, lo.y, hi.x - lo.x, hi.y - lo.y};
+  lesson_bar_h_ = size.y;
   ImGui::End();
 }
 

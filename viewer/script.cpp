@@ -34,6 +34,9 @@ const std::map<std::string, Arity>& verbs() {
       {"expect-loading", {0, 0, false}}, {"orbit", {2, 2, false}},    {"rotation-mode", {1, 1, false}},
       {"expect-rotation-mode", {1, 1, false}}, {"filter", {1, 2, false}}, {"print-step", {0, 0, false}},
       {"expect-title", {1, 1, true}}, {"tap", {1, 1, false}},
+      {"lesson", {1, 1, true}},        {"lesson-next", {0, 0, false}}, {"lesson-prev", {0, 0, false}},
+      {"lesson-step", {1, 1, false}},  {"expect-lesson-step", {1, 1, false}}, {"print-lesson", {0, 0, false}},
+      {"close-lesson", {0, 0, false}},
   };
   return v;
 }

@@ -9,7 +9,13 @@
 //   rotation-mode turntable|arcball | expect-rotation-mode turntable|arcball |
 //   filter valid|set ch|d|s|face F|none (F a face name or id; each adds to the filter, none clears) |
 //   print-step (prints one `step pair=K fi= fj= point= roll=` line on stdout) | expect-title TEXT |
-//   tap right|left|up|down|n|[|] (a key press and release before the next frame)
+//   tap right|left|up|down|n|[|]|pagedown|pageup|shift+right|shift+left (a key press and
+//   release before the next frame) |
+//   lesson FILE | lesson-next | lesson-prev | lesson-step K | expect-lesson-step K | close-lesson |
+//   print-lesson (one `lesson step=K/N window=W,H caption_box=X,Y,W,H caption_text=X,Y,W,H` line:
+//   window coordinates of the caption as laid out in the last frame)
+// The lesson commands wait (frames drawn) until the step they ask for has run and its
+// transition has ended, as does every command after them.
 // `open` waits for the file to load (frames are drawn meanwhile) and fails when it does not;
 // `open-async` goes on at once, `wait-load` waits and prints one `load NAME status= seconds=
 // frames= faces=` line on stdout

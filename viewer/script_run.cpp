@@ -3,6 +3,10 @@
 #include <filesystem>
 #include <iostream>
 
+#include "render/gl.h"  // before GLFW: the GL loader's header must come first
+
+#include <GLFW/glfw3.h>
+
 #include "viewer/viewer.h"
 #include "core/error.h"
 
@@ -54,6 +58,7 @@ void Viewer::scriptStep() {
     return;
   }
   if (!screenshot_path_.empty()) return;  // the pending screenshot is taken first
+  if (lessonBusy()) return;                // a lesson step runs or its transition plays
   if (script_pos_ >= script_.size()) {
     quit_ = true;
     return;
@@ -229,7 +234,30 @@ void Viewer::runCommand(const ScriptCommand& c) {
     }
     setPairFilter(f);
   } else if (v == "tap") {
-    if (!tapKey(c.args[0])) throw Error(where, "tap: expected right, left, up, down, n, [ or ], got '" + c.args[0] + "'");
+    if (!tapKey(c.args[0])) throw Error(where, "tap: expected right, left, up, down, n, [, ], pagedown, pageup, shift+right or shift+left, got '" + c.args[0] + "'");
+  } else if (v == "lesson") {
+    openLesson(readLesson(c.args[0]));
+  } else if (v == "lesson-next" || v == "lesson-prev" || v == "lesson-step") {
+    if (!lesson_) throw Error(where, "no lesson is open");
+    const int n = int(lesson_->steps.size());
+    const int k = v == "lesson-step" ? scriptInt(c, 0) - 1 : lesson_step_ + (v == "lesson-next" ? 1 : -1);
+    if (k < 0 || k >= n) throw Error(where, "lesson step " + std::to_string(k + 1) + " out of range (1 to " + std::to_string(n) + ")");
+    lessonGo(k);
+  } else if (v == "expect-lesson-step") {
+    if (!lesson_) throw Error(where, "no lesson is open");
+    if (lesson_step_ + 1 != scriptInt(c, 0)) throw Error(where, "the lesson is at step " + std::to_string(lesson_step_ + 1));
+  } else if (v == "close-lesson") {
+    if (!lesson_) throw Error(where, "no lesson is open");
+    closeLesson();
+  } else if (v == "print-lesson") {
+    if (!lesson_) throw Error(where, "no lesson is open");
+    int ww = 0, wh = 0;
+    glfwGetWindowSize(window_, &ww, &wh);
+    const auto& b = caption_box_;
+    const auto& t = caption_text_;
+    std::printf("lesson step=%d/%zu window=%d,%d caption_box=%.1f,%.1f,%.1f,%.1f caption_text=%.1f,%.1f,%.1f,%.1f\n", lesson_step_ + 1,
+                lesson_->steps.size(), ww, wh, b[0], b[1], b[2], b[3], t[0], t[1], t[2], t[3]);
+    std::fflush(stdout);
   } else if (v == "print-step") {
     needPlan();
     const int fi = step_.pair >= 0 ? plan_->pairs[size_t(step_.pair)].fi : -1;

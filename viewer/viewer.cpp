@@ -31,7 +31,11 @@ namespace dg::viewer {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string> bundledModels() {
+namespace {
+
+// The files ending in `ext` in the first assets folder (DUALGRASP_ASSETS, beside the source
+// tree or installed, ./assets) whose `sub` folder has any, sorted.
+std::vector<std::string> bundledFiles(const std::string& sub, const std::string& ext) {
   std::vector<fs::path> dirs;
   if (const char* e = std::getenv("DUALGRASP_ASSETS"); e && *e) dirs.emplace_back(e);
   std::error_code ec;
@@ -42,15 +46,20 @@ std::vector<std::string> bundledModels() {
   }
   dirs.emplace_back("assets");
   for (const fs::path& d : dirs) {
-    if (!fs::is_directory(d, ec)) continue;
+    if (!fs::is_directory(d / sub, ec)) continue;
     std::vector<std::string> out;
-    for (const auto& e : fs::directory_iterator(d, ec))
-      if (e.is_regular_file() && e.path().extension() == ".obj") out.push_back(fs::weakly_canonical(e.path(), ec).string());
+    for (const auto& e : fs::directory_iterator(d / sub, ec))
+      if (e.is_regular_file() && e.path().extension() == ext) out.push_back(fs::weakly_canonical(e.path(), ec).string());
     std::sort(out.begin(), out.end());
     if (!out.empty()) return out;
   }
   return {};
 }
+
+}  // namespace
+
+std::vector<std::string> bundledModels() { return bundledFiles("", ".obj"); }
+std::vector<std::string> bundledLessons() { return bundledFiles("lessons", ".lesson"); }
 
 namespace {
 
@@ -77,6 +86,8 @@ Viewer::Viewer(const ViewerOptions& o) : options_(o) {
   if (o.width > 0) settings_.width = o.width;
   if (o.height > 0) settings_.height = o.height;
   if (!o.script.empty()) script_ = readScript(o.script);
+  std::optional<Lesson> lesson;  // parsed before the window opens: a bad file fails at once
+  if (!o.lesson.empty()) lesson = readLesson(o.lesson);
 
   render::ContextOptions co;
   co.backends = {"glfw"};
@@ -100,9 +111,9 @@ Viewer::Viewer(const ViewerOptions& o) : options_(o) {
   });
   glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double, double) { self(w)->onEvent(); });
   glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int, int, int) { self(w)->onEvent(); });
-  glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int) {
+  glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int mods) {
     self(w)->onEvent();
-    self(w)->onKey(key, action);
+    self(w)->onKey(key, action, mods);
   });
   glfwSetCharCallback(window_, [](GLFWwindow* w, unsigned) { self(w)->onEvent(); });
   glfwSetWindowFocusCallback(window_, [](GLFWwindow* w, int) { self(w)->onEvent(); });
@@ -147,6 +158,7 @@ Viewer::Viewer(const ViewerOptions& o) : options_(o) {
     load_may_fail_ = true;
     load_line_ = 0;
   }
+  if (lesson) openLesson(std::move(*lesson));
 }
 
 Viewer::~Viewer() {
@@ -514,7 +526,7 @@ void Viewer::orbitDrag(int v, double x0, double y0, double x1, double y1) {
 void Viewer::layout(int ww, int wh) {
   panel_w_ = std::clamp(settings_.panel_width * ui_scale_, 200.0f, std::max(200.0f, 0.45f * float(ww)));
   const float x0 = panel_w_, w = std::max(float(ww) - x0, 2.0f);
-  const float top = menu_h_, h = std::max(float(wh) - top, 2.0f);
+  const float top = menu_h_, h = std::max(float(wh) - top - (lesson_ ? lesson_bar_h_ : 0.0f), 2.0f);
   split_x_ = x0 + std::clamp(settings_.split, 0.1f, 0.9f) * w;
   views_[0].rect = {x0, top, std::max(split_x_ - x0 - 2, 1.0f), h};
   views_[1].rect = {split_x_ + 2, top, std::max(x0 + w - split_x_ - 2, 1.0f), h};
@@ -663,20 +675,27 @@ std::uint32_t Viewer::pickId(double x, double y) {
   return f.ids.ids.empty() ? 0 : f.ids.ids[0];
 }
 
-void Viewer::onKey(int key, int action) {
-  if (action == GLFW_PRESS || action == GLFW_REPEAT) key_presses_.push_back({key, action == GLFW_REPEAT});
+void Viewer::onKey(int key, int action, int mods) {
+  if (action == GLFW_PRESS || action == GLFW_REPEAT) key_presses_.push_back({key, action == GLFW_REPEAT, mods});
 }
 
 bool Viewer::tapKey(const std::string& name) {
-  static const std::pair<const char*, int> keys[] = {{"right", GLFW_KEY_RIGHT}, {"left", GLFW_KEY_LEFT}, {"up", GLFW_KEY_UP},
-                                                     {"down", GLFW_KEY_DOWN},   {"n", GLFW_KEY_N},       {"[", GLFW_KEY_LEFT_BRACKET},
-                                                     {"]", GLFW_KEY_RIGHT_BRACKET}};
-  for (const auto& [n, key] : keys)
-    if (name == n) {
+  struct Tap {
+    const char* name;
+    int key, mods;
+  };
+  static const Tap keys[] = {{"right", GLFW_KEY_RIGHT, 0},      {"left", GLFW_KEY_LEFT, 0},
+                             {"up", GLFW_KEY_UP, 0},            {"down", GLFW_KEY_DOWN, 0},
+                             {"n", GLFW_KEY_N, 0},              {"[", GLFW_KEY_LEFT_BRACKET, 0},
+                             {"]", GLFW_KEY_RIGHT_BRACKET, 0},  {"pagedown", GLFW_KEY_PAGE_DOWN, 0},
+                             {"pageup", GLFW_KEY_PAGE_UP, 0},   {"shift+right", GLFW_KEY_RIGHT, GLFW_MOD_SHIFT},
+                             {"shift+left", GLFW_KEY_LEFT, GLFW_MOD_SHIFT}};
+  for (const Tap& t : keys)
+    if (name == t.name) {
       // What GLFW does when a press and its release arrive in one poll: both through the
       // installed callback (ImGui's, which chains to ours) before the next frame.
-      ImGui_ImplGlfw_KeyCallback(window_, key, glfwGetKeyScancode(key), GLFW_PRESS, 0);
-      ImGui_ImplGlfw_KeyCallback(window_, key, glfwGetKeyScancode(key), GLFW_RELEASE, 0);
+      ImGui_ImplGlfw_KeyCallback(window_, t.key, glfwGetKeyScancode(t.key), GLFW_PRESS, t.mods);
+      ImGui_ImplGlfw_KeyCallback(window_, t.key, glfwGetKeyScancode(t.key), GLFW_RELEASE, t.mods);
       return true;
     }
   return false;
@@ -689,11 +708,18 @@ void Viewer::handleKeys() {
   std::vector<KeyPress> presses;
   presses.swap(key_presses_);
   if (ImGui::GetIO().WantTextInput) return;  // typing into a field
-  for (const KeyPress& p : presses) onKeyPress(p.key, p.repeat);
+  for (const KeyPress& p : presses) onKeyPress(p.key, p.repeat, p.mods);
 }
 
-void Viewer::onKeyPress(int key, bool repeat) {
+void Viewer::onKeyPress(int key, bool repeat, int mods) {
   const bool have = planMatchesModel();
+  // A lesson takes Page Down / Page Up (a presentation clicker) and → / ←; Shift+→ / Shift+←
+  // step the pairs then, as → / ← do without a lesson (docs/LESSONS.md).
+  if (lesson_) {
+    const bool shift = mods & GLFW_MOD_SHIFT;
+    if (key == GLFW_KEY_PAGE_DOWN || (key == GLFW_KEY_RIGHT && !shift)) return lessonGo(lesson_target_ + 1);
+    if (key == GLFW_KEY_PAGE_UP || (key == GLFW_KEY_LEFT && !shift)) return lessonGo(lesson_target_ - 1);
+  }
   // The step keys repeat while held; the others act once per press.
   switch (key) {
     case GLFW_KEY_RIGHT: if (have) setStep(stepPair(*plan_, step_, 1, pair_filter_)); return;
@@ -892,7 +918,8 @@ int Viewer::run() {
     // Draw only when something happened or animates; otherwise sleep until an event. While the
     // planner runs the progress bar is redrawn ~30 times a second, events wake it at once.
     const bool animating = !script_.empty() || bench_ || playing_ || !screenshot_path_.empty() || scenes_dirty_ ||
-                           pose_dirty_ || view_dirty_ || drag_view_ >= 0 || dragging_split_ || wake_frames_ > 0;
+                           pose_dirty_ || view_dirty_ || drag_view_ >= 0 || dragging_split_ || wake_frames_ > 0 ||
+                           lessonBusy();
     // While the planner runs or a file loads the panels are redrawn ~30 times a second.
     const bool busy = job_.running() || loader_.pending();
     if (animating) glfwPollEvents();
@@ -903,6 +930,7 @@ int Viewer::run() {
     }
     pollPlanner();
     pollLoad();
+    lessonPump();
     if (!script_.empty() && !bench_) scriptStep();
     if (quit_) break;
     const auto now = clock::now();
@@ -963,6 +991,7 @@ int Viewer::run() {
   // (after its current stage), with the window already gone from the screen.
   loader_.cancel();
   glfwHideWindow(window_);
+  closeLesson();  // what persists is the user's display, not the lesson's
   if (!settings_path_.empty()) {
     try {
       saveSettings(settings_path_, settings_);

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "viewer/lesson.h"
 #include "viewer/loader.h"
 #include "viewer/planner_job.h"
 #include "viewer/script.h"
@@ -29,6 +30,7 @@ namespace dg::viewer {
 struct ViewerOptions {
   std::string file;    // opened at start (optional)
   std::string script;  // --script FILE: run its commands, then exit
+  std::string lesson;  // --lesson FILE: open it at its first step (parsed before the window opens)
   std::string gripper, unit;  // override the persisted gripper choice when set
   int width = 0, height = 0;  // window size; 0: the persisted one
   // Settings file; empty: settingsPath(). `no_settings` neither reads nor writes it.
@@ -69,9 +71,10 @@ public:
   void onEvent() { ++events_; }  // any input or window event: draw the next frames
   // A key event from GLFW's callback: presses (and auto-repeats) are queued for handleKeys, so
   // a tap whose press and release both arrive before the next frame still counts.
-  void onKey(int key, int action);
-  // A press and release of the key `name` (right, left, up, down, n, [, ]) delivered before the
-  // next frame, as a tap shorter than a frame arrives (script `tap`); false for another name.
+  void onKey(int key, int action, int mods);
+  // A press and release of the key `name` (right, left, up, down, n, [, ], pagedown, pageup,
+  // shift+right, shift+left) delivered before the next frame, as a tap shorter than a frame
+  // arrives (script `tap`); false for another name.
   bool tapKey(const std::string& name);
 
 private:
@@ -107,7 +110,7 @@ private:
   std::uint32_t pickId(double x, double y);   // render id under the cursor (window coordinates)
   void handleMouse();
   void handleKeys();
-  void onKeyPress(int key, bool repeat);  // one key press (or auto-repeat) outside a text field
+  void onKeyPress(int key, bool repeat, int mods);  // one key press (or auto-repeat) outside a text field
   std::vector<double> viewKey() const;
   void renderFrame();
   void takeScreenshot(const std::string& path);
@@ -132,6 +135,41 @@ private:
   // ---- script (script_run.cpp)
   void scriptStep();
   void runCommand(const ScriptCommand& c);
+  // ---- lessons (lesson_run.cpp, docs/LESSONS.md)
+  // Everything a lesson step can set, kept per step so that showing step k again — forward or
+  // back — gives exactly the state (and the frame) its first showing gave.
+  struct LessonState {
+    std::string path, title;
+    std::shared_ptr<const LoadedMesh> mesh;
+    ModelOptions model_options;
+    std::shared_ptr<const DualModel> model;
+    std::optional<PlanResult> plan;
+    std::shared_ptr<const DualModel> plan_model;
+    GripperParams plan_gripper;
+    PlannerOptions plan_options;
+    double plan_seconds = 0;
+    std::string plan_error;
+    StepState step;
+    PairFilter filter;
+    DisplayToggles display;
+    render::Rotation rotation;
+    std::array<double, 2> zoom{1, 1};
+    std::array<Vec3, 2> target{Vec3::Zero(), Vec3::Zero()};
+    std::optional<Link> hover;
+    Link selected;
+    std::string message, error;
+  };
+  void openLesson(Lesson lesson);        // starts at step 1 (the state before it: baseLessonState)
+  void closeLesson();                    // the display toggles and rotation mode before it return
+  void lessonGo(int step);               // asks for step `step` (0-based, clamped)
+  void lessonPump();                     // each loop turn: runs a step's commands, the transition
+  bool lessonBusy() const;               // a step runs, a transition plays, or one is asked for
+  LessonState captureLessonState() const;
+  void restoreLessonState(const LessonState& s);
+  void lessonError(int line, const std::string& problem);
+  void startTransition(const LessonState& from, int step);
+  void transitionFrame();                // interpolates camera, origin and roll (§ docs/LESSONS.md)
+  void drawLessonBar();                  // panels.cpp: title, step k / n, caption, buttons
 
   ViewerOptions options_;
   std::string settings_path_;
@@ -235,6 +273,7 @@ private:
   struct KeyPress {
     int key = 0;
     bool repeat = false;  // an auto-repeat of a held key
+    int mods = 0;         // GLFW_MOD_* held with it
   };
   std::vector<KeyPress> key_presses_;  // since the last frame, in order (onKey)
   int wake_frames_ = 0;          // frames still to draw after the last event
@@ -311,6 +350,35 @@ private:
   bool load_expect_fail_ = false;
   int exit_code_ = 0;
   bool quit_ = false;
+
+  // Lesson.
+  std::optional<Lesson> lesson_;
+  int lesson_step_ = -1;    // the step shown (0-based); -1 until the first has run
+  int lesson_target_ = -1;  // the step asked for
+  std::vector<LessonState> lesson_states_;  // the state after step k, for the steps run so far
+  LessonState lesson_base_;                 // the state before step 1
+  struct LessonRun {
+    int step = 0;
+    size_t next = 0;        // its next command
+    int waiting_line = 0;   // the `open` / `run-planner` line being waited for
+    bool animate = false;   // transition from `from` when done
+    LessonState from;
+  };
+  std::optional<LessonRun> lesson_run_;
+  struct Transition {
+    int step = 0;
+    double start = 0, seconds = 0;  // glfwGetTime
+    render::Rotation rotation;
+    std::array<double, 2> zoom{1, 1};
+    std::array<Vec3, 2> target{Vec3::Zero(), Vec3::Zero()};
+    int from_roll = -1;                          // set when only the roll changes
+  };
+  std::optional<Transition> transition_;
+  DisplayToggles lesson_saved_display_;
+  render::RotationMode lesson_saved_mode_ = render::RotationMode::turntable;
+  // The caption as laid out in the last frame, window coordinates (script `print-lesson`).
+  std::array<float, 4> caption_box_{}, caption_text_{};
+  float lesson_bar_h_ = 0;  // the lesson bar's height in the last frame (the views end above it)
 };
 
 }  // namespace dg::viewer
