@@ -214,6 +214,10 @@ void Viewer::startTransition(const LessonState& from, int step) {
   t.rotation = render::withMode(from.rotation, to.rotation.mode);
   t.zoom = from.zoom;
   t.target = from.target;
+  // The origin moves on the same mesh (the model is dualized again each frame on the way).
+  if (from.mesh && from.mesh == to.mesh && from.model && to.model &&
+      from.model->frame.origin_in_file != to.model->frame.origin_in_file)
+    t.from_origin = from.model->frame.origin_in_file;
   // The roll moves through the sweep when only it changed (same plan, pair and point).
   if (from.plan && to.plan && from.plan_model == to.plan_model && from.step.pair == to.step.pair &&
       from.step.point == to.step.point && from.step.roll != to.step.roll)
@@ -239,6 +243,13 @@ void Viewer::transitionFrame() {
     r.elevation_deg = lerp(t.rotation.elevation_deg, to.rotation.elevation_deg);
   } else {
     r.orientation = t.rotation.orientation.slerp(e, to.rotation.orientation).normalized();
+  }
+  if (t.from_origin) {
+    // An origin on the way that is refused (a face plane too close) is skipped: the frame keeps
+    // the last model, and no error is shown for it.
+    const std::string shown_error = error_;
+    setDualizationOrigin(*t.from_origin + e * (to.model->frame.origin_in_file - *t.from_origin), nullptr);
+    error_ = shown_error;
   }
   rotation_ = r;
   for (size_t v = 0; v < 2; ++v) {

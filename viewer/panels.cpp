@@ -642,16 +642,10 @@ void Viewer::panelOrigin() {
   xyz[0] = float(o.x()), xyz[1] = float(o.y()), xyz[2] = float(o.z());
   const float speed = float(m.diagonal * 0.002);
   if (ImGui::DragFloat3("origin (file)", xyz, speed, 0, 0, "%.4g")) {
-    ModelOptions mo = model_options_;
-    mo.origin_in_file = Vec3(xyz[0], xyz[1], xyz[2]);
     std::string why;
-    if (!rebuildModel(mo, &why)) error_ = "origin refused (a face plane would pass through it): " + why;
+    setDualizationOrigin(Vec3(xyz[0], xyz[1], xyz[2]), &why);
   }
-  if (ImGui::Button("Reset to centroid")) {
-    ModelOptions mo = model_options_;
-    mo.origin_in_file.reset();
-    rebuildModel(mo);
-  }
+  if (ImGui::Button("Reset to centroid")) setDualizationOrigin(std::nullopt, nullptr);
   if (m.frame.origin_shift > 0) ImGui::TextColored(kDim, "centroid too close to a plane: moved %.3g", m.frame.origin_shift);
   const PairSetCounts c = countPairSets(m, gripper_);
   if (c.skipped) ImGui::TextColored(kDim, "(live pair counts off beyond 400 faces)");

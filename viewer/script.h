@@ -8,9 +8,11 @@
 //   open-async PATH | wait-load | cancel-load | expect-loading | orbit DX DY |
 //   rotation-mode turntable|arcball | expect-rotation-mode turntable|arcball |
 //   filter valid|set ch|d|s|face F|none (F a face name or id; each adds to the filter, none clears) |
-//   print-step (prints one `step pair=K fi= fj= point= roll=` line on stdout) | expect-title TEXT |
+//   print-step (prints one `step pair=K fi= fj= point= roll= verdict=` line on stdout; verdict:
+//   valid or the first failing reason) | expect-title TEXT |
 //   tap right|left|up|down|n|[|]|pagedown|pageup|shift+right|shift+left (a key press and
 //   release before the next frame) |
+//   origin X Y Z | origin centroid (the dualization origin, §3.2: file frame and units) |
 //   lesson FILE | lesson-next | lesson-prev | lesson-step K | expect-lesson-step K | close-lesson |
 //   print-lesson (one `lesson step=K/N window=W,H caption_box=X,Y,W,H caption_text=X,Y,W,H` line:
 //   window coordinates of the caption as laid out in the last frame)

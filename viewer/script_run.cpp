@@ -235,6 +235,12 @@ void Viewer::runCommand(const ScriptCommand& c) {
     setPairFilter(f);
   } else if (v == "tap") {
     if (!tapKey(c.args[0])) throw Error(where, "tap: expected right, left, up, down, n, [, ], pagedown, pageup, shift+right or shift+left, got '" + c.args[0] + "'");
+  } else if (v == "origin") {
+    std::optional<Vec3> o;
+    if (c.args.size() == 3) o = Vec3(scriptNumber(c, 0), scriptNumber(c, 1), scriptNumber(c, 2));
+    else if (c.args.size() != 1 || c.args[0] != "centroid") throw Error(where, "origin X Y Z (file units) or origin centroid");
+    std::string why;
+    if (!setDualizationOrigin(o, &why)) throw Error(where, "origin refused: " + why);
   } else if (v == "lesson") {
     openLesson(readLesson(c.args[0]));
   } else if (v == "lesson-next" || v == "lesson-prev" || v == "lesson-step") {
@@ -262,7 +268,11 @@ void Viewer::runCommand(const ScriptCommand& c) {
     needPlan();
     const int fi = step_.pair >= 0 ? plan_->pairs[size_t(step_.pair)].fi : -1;
     const int fj = step_.pair >= 0 ? plan_->pairs[size_t(step_.pair)].fj : -1;
-    std::printf("step pair=%d fi=%d fj=%d point=%d roll=%d\n", step_.pair, fi, fj, step_.point, step_.roll);
+    if (pose_dirty_) updatePose();
+    // The pose's first failing reason (core/validity.h names), from the roll sweep of its point.
+    const bool swept = step_.roll >= 0 && step_.roll < int(sweep_.size());
+    const std::string verdict = report_.valid ? "valid" : swept ? reasonName(sweep_[size_t(step_.roll)].reason) : "none";
+    std::printf("step pair=%d fi=%d fj=%d point=%d roll=%d verdict=%s\n", step_.pair, fi, fj, step_.point, step_.roll, verdict.c_str());
     std::fflush(stdout);
   } else if (v == "fit") {
     fit();

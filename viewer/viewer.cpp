@@ -250,6 +250,21 @@ bool Viewer::rebuildModel(const ModelOptions& mo, std::string* why) {
   }
 }
 
+bool Viewer::setDualizationOrigin(std::optional<Vec3> origin_in_file, std::string* why) {
+  // For now a rebuild of the model from the prepared mesh with the new origin (§3.2).
+  if (!mesh_) {
+    if (why) *why = "no model is open";
+    return false;
+  }
+  ModelOptions mo = model_options_;
+  mo.origin_in_file = origin_in_file;
+  std::string reason;
+  if (rebuildModel(mo, &reason)) return true;
+  error_ = "origin refused (a face plane would pass through it): " + reason;
+  if (why) *why = reason;
+  return false;
+}
+
 void Viewer::setModel(std::shared_ptr<const DualModel> m) {
   model_ = std::move(m);
   face_order_ = vertex_order_ = {};  // keyed by the model's address, which a later one may reuse

@@ -76,6 +76,12 @@ public:
   // shift+right, shift+left) delivered before the next frame, as a tap shorter than a frame
   // arrives (script `tap`); false for another name.
   bool tapKey(const std::string& name);
+  // The dualization origin (§3.2) in the mesh file's frame and units; nullopt: the centroid
+  // (moved off a face plane when it lies on one). Rebuilds the model from the prepared mesh;
+  // false with the reason in `why` (and the error shown) when the origin is too close to a
+  // face plane or no model is open — the previous model stays. The origin panel, the script
+  // and lesson command `origin` and the lesson transitions all go through it.
+  bool setDualizationOrigin(std::optional<Vec3> origin_in_file, std::string* why);
 
 private:
   // ---- model, gripper, planner (viewer.cpp)
@@ -371,6 +377,7 @@ private:
     render::Rotation rotation;
     std::array<double, 2> zoom{1, 1};
     std::array<Vec3, 2> target{Vec3::Zero(), Vec3::Zero()};
+    std::optional<Vec3> from_origin;             // file frame; set when the origin moves on one mesh
     int from_roll = -1;                          // set when only the roll changes
   };
   std::optional<Transition> transition_;
