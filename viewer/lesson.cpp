@@ -33,7 +33,7 @@ const std::vector<std::string>& lessonCommands() {
   static const std::vector<std::string> v = {"open",      "toggle",    "camera",     "fit",       "orbit",  "rotation-mode",
                                              "hover",     "pair",      "point",      "roll",      "next-pair",
                                              "prev-pair", "next-point", "next-roll", "filter",    "run-planner",
-                                             "origin"};
+                                             "origin",    "zoom"};
   return v;
 }
 
@@ -103,6 +103,7 @@ Lesson parseLesson(const std::string& text, const std::string& source, const std
     try {
       if (c.verb == "camera" || c.verb == "orbit") scriptNumber(c, 0), scriptNumber(c, 1);
       if (c.verb == "roll") scriptNumber(c, 0);
+      if (c.verb == "zoom") scriptNumber(c, 1);
       if (c.verb == "pair" || c.verb == "point") scriptInt(c, 0);
       if (c.verb == "origin" && c.args.size() == 3) scriptNumber(c, 0), scriptNumber(c, 1), scriptNumber(c, 2);
     } catch (const Error& e) {

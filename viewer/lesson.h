@@ -35,7 +35,7 @@ inline constexpr double kMaxAnimateSeconds = 10;
 
 // The script verbs a lesson may use: those that set what is shown (open, toggle, camera, fit,
 // orbit, rotation-mode, hover, pair, point, roll, next-pair, prev-pair, next-point, next-roll,
-// filter, run-planner, origin). Checks, screenshots, waits and quit are the script's, not a
+// filter, run-planner, origin, zoom). Checks, screenshots, waits and quit are the script's, not a
 // lesson's.
 const std::vector<std::string>& lessonCommands();
 

@@ -36,7 +36,7 @@ const std::map<std::string, Arity>& verbs() {
       {"expect-title", {1, 1, true}}, {"tap", {1, 1, false}},
       {"lesson", {1, 1, true}},        {"lesson-next", {0, 0, false}}, {"lesson-prev", {0, 0, false}},
       {"lesson-step", {1, 1, false}},  {"expect-lesson-step", {1, 1, false}}, {"print-lesson", {0, 0, false}},
-      {"close-lesson", {0, 0, false}}, {"origin", {1, 3, false}},
+      {"close-lesson", {0, 0, false}}, {"origin", {1, 3, false}}, {"zoom", {2, 2, false}},
   };
   return v;
 }

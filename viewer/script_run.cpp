@@ -241,6 +241,11 @@ void Viewer::runCommand(const ScriptCommand& c) {
     else if (c.args.size() != 1 || c.args[0] != "centroid") throw Error(where, "origin X Y Z (file units) or origin centroid");
     std::string why;
     if (!setDualizationOrigin(o, &why)) throw Error(where, "origin refused: " + why);
+  } else if (v == "zoom") {
+    const int view = c.args[0] == "real" ? 0 : c.args[0] == "dual" ? 1 : -1;
+    const double f = scriptNumber(c, 1);
+    if (view < 0 || !(f >= 0.05 && f <= 500)) throw Error(where, "zoom real|dual FACTOR with 0.05 <= FACTOR <= 500");
+    views_[size_t(view)].zoom = f;
   } else if (v == "lesson") {
     openLesson(readLesson(c.args[0]));
   } else if (v == "lesson-next" || v == "lesson-prev" || v == "lesson-step") {
