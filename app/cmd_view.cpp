@@ -16,13 +16,16 @@ namespace dg::app {
 void addViewCommand(CLI::App& root) {
   struct Args {
     viewer::ViewerOptions o;
-    std::string size;
+    std::string size, ui_scale;
   };
   auto a = std::make_shared<Args>();
   CLI::App* cmd = root.add_subcommand("view", "Interactive viewer: real and dual views, planner, step and validity panels");
   cmd->add_option("FILE", a->o.file, "Mesh file to open");
   cmd->add_option("--script", a->o.script, "Run the commands in FILE (one per line) in the window, then exit");
   cmd->add_option("--lesson", a->o.lesson, "Open the lesson FILE (docs/LESSONS.md) at its first step");
+  cmd->add_flag("--presenter", a->o.presenter, "Presenter mode: full screen, panels hidden, caption, verdict and hovered feature in large type (F5)");
+  cmd->add_option("--ui-scale", a->ui_scale, "Size of the type and controls, 1 to 3 (default: the settings file's ui_scale, else 1)");
+  cmd->add_option("--palette", a->o.palette, "Scene colours: standard or high-contrast (default: the settings file's)");
   cmd->add_option("--gripper", a->o.gripper, "Gripper preset or JSON file (default: scaled to the object)");
   cmd->add_option("--unit", a->o.unit, "The mesh's length unit: mm, cm, m, in");
   cmd->add_option("--size", a->size, "Window size WxH (screen coordinates)");
@@ -37,6 +40,13 @@ void addViewCommand(CLI::App& root) {
       a->o.width = std::stoi(m[1]);
       a->o.height = std::stoi(m[2]);
     }
+    if (!a->ui_scale.empty()) {
+      const std::optional<float> s = viewer::parseUiScale(a->ui_scale);
+      if (!s) throw Error("--ui-scale", "expected a number from 1 to 3, got '" + a->ui_scale + "'");
+      a->o.ui_scale = *s;
+    }
+    if (!a->o.palette.empty() && !viewer::parsePalette(a->o.palette))
+      throw Error("--palette", "expected standard or high-contrast, got '" + a->o.palette + "'");
     const char* display = std::getenv("DISPLAY");
     const char* wayland = std::getenv("WAYLAND_DISPLAY");
     if ((!display || !*display) && (!wayland || !*wayland))

@@ -64,5 +64,45 @@ inline constexpr Color kFacePalette[] = {
 };
 inline constexpr Color kText{0.05f, 0.05f, 0.10f, 1};
 inline constexpr Color kInk{0.05f, 0.05f, 0.10f, 1};
+inline constexpr Color kBackground{0.975f, 0.975f, 0.965f, 1};
+
+// ---- The high-contrast variant (presenter mode, a washed-out projector at the back of a room).
+// Every colour above has its high-contrast counterpart: a white background; edges, vertices and
+// text black; the dual signs, the pair, the highlight and the failing red darker and fully
+// saturated; translucent surfaces (hull, polar, dual faces, table, gripper models) about twice as
+// opaque. What a colour means is the same in both schemes, so a legend stays right.
+enum class Scheme { standard, high_contrast };
+inline constexpr Color kBackgroundHighContrast{1, 1, 1, 1};
+struct SchemeEntry {
+  Color standard, high_contrast;
+};
+inline constexpr SchemeEntry kHighContrast[] = {
+    {kFace, {0.80f, 0.85f, 0.93f, 1}},         {kEdge, {0, 0, 0, 1}},
+    {kConcave, {0.85f, 0.25f, 0.0f, 1}},       {kVertex, {0, 0, 0, 1}},
+    {kTable, {0.45f, 0.40f, 0.32f, 0.40f}},    {kGrid, {0.45f, 0.42f, 0.36f, 1}},
+    {kAxis[0], {0.80f, 0.0f, 0.0f, 1}},        {kAxis[1], {0.0f, 0.50f, 0.0f, 1}},
+    {kAxis[2], {0.0f, 0.15f, 0.85f, 1}},       {kHull, {0.20f, 0.45f, 0.95f, 0.30f}},
+    {kHullEdge, {0.05f, 0.30f, 0.80f, 1}},     {kPair, {1.0f, 0.75f, 0.0f, 1}},
+    {kPairDark, {0.65f, 0.40f, 0.0f, 1}},      {kOverlap, {0.0f, 0.60f, 0.35f, 0.90f}},
+    {kGrasp, {0.80f, 0.0f, 0.55f, 1}},         {kGo, {0.30f, 0.32f, 0.40f, 0.30f}},
+    {kGi, {1.0f, 0.75f, 0.0f, 0.40f}},         {kPad, {0.05f, 0.05f, 0.08f, 1}},
+    {kPadEdge, {0, 0, 0, 1}},                  {kBody, {0.30f, 0.33f, 0.42f, 0.45f}},
+    {kBodyEdge, {0.10f, 0.11f, 0.15f, 1}},     {kGoEdge, {0.15f, 0.16f, 0.22f, 1}},
+    {kGiEdge, {0.60f, 0.42f, 0.0f, 1}},        {kPalm, {0.45f, 0.05f, 0.70f, 1}},
+    {kPlane, {0.45f, 0.05f, 0.70f, 0.30f}},    {kFail, {0.90f, 0.0f, 0.0f, 1}},
+    {kFailFace, {1.0f, 0.35f, 0.30f, 1}},      {kPlus, {0.0f, 0.25f, 0.90f, 1}},
+    {kMinus, {0.90f, 0.35f, 0.0f, 1}},         {kDualEdge, {0.05f, 0.05f, 0.10f, 1}},
+    {kDualFace, {0.40f, 0.48f, 0.75f, 0.28f}}, {kPolar, {0.10f, 0.62f, 0.30f, 0.35f}},
+    {kPolarEdge, {0.0f, 0.42f, 0.15f, 1}},     {kTableDual, {0.45f, 0.25f, 0.05f, 1}},
+    {kHighlight, {0.0f, 0.55f, 0.75f, 1}},     {kHighlightFace, {0.45f, 0.85f, 0.95f, 1}},
+    {kText, {0, 0, 0, 1}},                     {kBackground, kBackgroundHighContrast},
+};
+
+// `c` in `scheme`: its entry of kHighContrast; a colour not listed there (a face's pastel, a
+// scene's own colour) keeps its hue, its lines darkened by a quarter and its translucency
+// halved, so nothing faint survives the high-contrast scheme.
+Color inScheme(const Color& c, Scheme scheme);
+// Every colour of `scene` (triangles, lines, points, decals, labels, legend) in `scheme`.
+void applyScheme(Scene& scene, Scheme scheme);
 
 }  // namespace dg::render::palette

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <filesystem>
 #include <numeric>
@@ -64,6 +65,14 @@ int completePath(ImGuiInputTextCallbackData* data) {
 }  // namespace
 
 void Viewer::drawUi() {
+  if (presenter_) {
+    // The views, the lesson bar and the large overlays only (F5 or Esc leaves).
+    drawViewOverlays();
+    drawLessonBar();
+    drawPresenterOverlays();
+    if (show_help_) drawHelp();
+    return;
+  }
   drawMenu();
   const ImGuiIO& io = ImGui::GetIO();
   ImGui::SetNextWindowPos(ImVec2(0, menu_h_), ImGuiCond_Always);
@@ -121,6 +130,10 @@ void Viewer::drawMenu() {
     if (ImGui::MenuItem("Top", "3")) setView(0, 89);
     if (ImGui::MenuItem("Back", "4")) setView(180, 0);
     if (ImGui::MenuItem("Default", "0")) setView(render::Rotation{}.azimuth_deg, render::Rotation{}.elevation_deg);
+    if (ImGui::MenuItem("Presenter mode", "F5", presenter_)) setPresenter(!presenter_);
+    const bool contrast = settings_.palette == render::palette::Scheme::high_contrast;
+    if (ImGui::MenuItem("High-contrast palette", nullptr, contrast))
+      setScheme(contrast ? render::palette::Scheme::standard : render::palette::Scheme::high_contrast);
     const bool arcball = settings_.rotation_mode == render::RotationMode::arcball;
     if (ImGui::MenuItem("Arcball rotation", "B", arcball))
       setRotationMode(arcball ? render::RotationMode::turntable : render::RotationMode::arcball);
@@ -707,7 +720,7 @@ void Viewer::drawViewOverlays() {
   }
   // The tooltip: the table entry of what is under the cursor (or forced by the script).
   const Link tip = forced_hover_ ? *forced_hover_ : view_hover_;
-  if (model_ && !tip.empty()) {
+  if (model_ && !tip.empty() && !presenter_) {  // presenter mode names it in large type
     if (forced_hover_) {
       // Scripts have no mouse: pin the tooltip in the dual view's lower left corner.
       const auto& r = views_[1].rect;
@@ -748,6 +761,8 @@ void Viewer::drawHelp() {
       {"1 2 3 4 0", "front, right, top, back, default view"},
       {"S", "screenshot (dualgrasp-DATE.png)"},
       {"O", "open: focus the path field"},
+      {"F5", "presenter mode: full screen, panels hidden, large type (Esc leaves)"},
+      {"PgUp / PgDn", "previous / next lesson step"},
       {"H", "this help"},
       {"Esc", "close help / cancel loading / cancel planning / dismiss the error"},
   };
@@ -769,53 +784,55 @@ void Viewer::drawLessonBar() {
     caption_box_ = caption_text_ = {};
     return;
   }
-  // Across both views at the bottom of the window; the views end above it (layout).
+  // Across both views at the bottom of the window; the views end above it (layout). Its height
+  // is computed here from the caption, so the bar fits it in the very frame it changes.
   const ImGuiIO& io = ImGui::GetIO();
-  const float x0 = views_[0].rect[0], w = views_[1].rect[0] + views_[1].rect[2] - x0;
-  ImGui::SetNextWindowPos(ImVec2(x0, io.DisplaySize.y), ImGuiCond_Always, ImVec2(0, 1));
-  ImGui::SetNextWindowSize(ImVec2(w, 0), ImGuiCond_Always);  // height: fitted to the caption
-  ImGui::Begin("##lesson", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
-                                       ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav |
-                                       ImGuiWindowFlags_NoBringToFrontOnFocus);
+  const ImGuiStyle& style = ImGui::GetStyle();
+  ImFont* font = presenter_ && font_large_ ? font_large_ : ImGui::GetFont();
+  const float font_px = font->FontSize * io.FontGlobalScale;
   const int n = int(lesson_->steps.size());
   const int shown = std::max(0, lesson_step_);
   const LessonStep& st = lesson_->steps[size_t(shown)];
-  ImGui::TextColored(kDim, "%s", lesson_->title.c_str());
-  ImGui::SameLine();
-  ImGui::Text("  step %d / %d", shown + 1, n);
-  if (!st.title.empty() && shown > 0) {
-    ImGui::SameLine();
-    ImGui::TextColored(kGood, "  %s", st.title.c_str());
-  }
-  // The buttons at the right end of the first line.
-  const float bw = ImGui::CalcTextSize("< Previous (PgUp)Next (PgDn) >Close").x + 6 * ImGui::GetStyle().FramePadding.x +
-                   3 * ImGui::GetStyle().ItemSpacing.x;
-  ImGui::SameLine(std::max(ImGui::GetCursorPosX(), ImGui::GetWindowContentRegionMax().x - bw));
-  if (ImGui::Button("< Previous (PgUp)")) lessonGo(lesson_target_ - 1);
-  ImGui::SameLine();
-  if (ImGui::Button("Next (PgDn) >")) lessonGo(lesson_target_ + 1);
-  ImGui::SameLine();
-  if (ImGui::Button("Close")) {
-    closeLesson();
-    ImGui::End();
-    return;
-  }
-  // The caption, in as large a type as fits in 42 % of the window's height.
-  const float wrap = ImGui::GetContentRegionAvail().x;
+  const bool title_line = shown > 0 && !st.title.empty();  // step 1's title is the lesson's
   std::vector<std::string> paragraphs;
   for (size_t a = 0; a <= st.caption.size();) {
     const size_t b = std::min(st.caption.find('\n', a), st.caption.size());
     paragraphs.push_back(st.caption.substr(a, b - a));
     a = b + 1;
   }
-  auto height = [&] {
+  const float x0 = views_[0].rect[0], w = views_[1].rect[0] + views_[1].rect[2] - x0;
+  const float wrap = std::max(50.0f, w - 2 * style.WindowPadding.x);
+  auto captionHeight = [&](float scale) {
     float h = 0;
-    for (const std::string& p : paragraphs) h += ImGui::CalcTextSize(p.c_str(), nullptr, false, wrap).y + ImGui::GetStyle().ItemSpacing.y;
-    return h;
+    for (const std::string& p : paragraphs) h += font->CalcTextSizeA(font_px * scale, FLT_MAX, wrap, p.c_str()).y;
+    return h + style.ItemSpacing.y * float(paragraphs.size() - 1);
   };
+  // The caption in as large a type as fits in 42 % of the window's height.
   float scale = 1;
+  while (scale > 0.5f && captionHeight(scale) > 0.42f * io.DisplaySize.y) scale -= 0.05f;
+  const float head = font_px + 2 * style.FramePadding.y + style.ItemSpacing.y;  // the buttons' line
+  const float h = 2 * style.WindowPadding.y + head + (title_line ? font_px + style.ItemSpacing.y : 0) + captionHeight(scale);
+  ImGui::SetNextWindowPos(ImVec2(x0, io.DisplaySize.y), ImGuiCond_Always, ImVec2(0, 1));
+  ImGui::SetNextWindowSize(ImVec2(w, h), ImGuiCond_Always);
+  ImGui::Begin("##lesson", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
+                                       ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav |
+                                       ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoScrollWithMouse);
+  ImGui::PushFont(font);
+  ImGui::AlignTextToFramePadding();
+  ImGui::Text("step %d / %d", shown + 1, n);
+  ImGui::SameLine();
+  ImGui::TextColored(kDim, "  %s", lesson_->title.c_str());
+  // The buttons at the right end of the first line.
+  const float bw = ImGui::CalcTextSize("< Previous (PgUp)Next (PgDn) >Close").x + 6 * style.FramePadding.x + 2 * style.ItemSpacing.x;
+  ImGui::SameLine(std::max(ImGui::GetCursorPosX(), ImGui::GetWindowContentRegionMax().x - bw));
+  bool close = false;
+  if (ImGui::Button("< Previous (PgUp)")) lessonGo(lesson_target_ - 1);
+  ImGui::SameLine();
+  if (ImGui::Button("Next (PgDn) >")) lessonGo(lesson_target_ + 1);
+  ImGui::SameLine();
+  if (ImGui::Button("Close")) close = true;
+  if (title_line) ImGui::TextColored(kGood, "%s", st.title.c_str());
   ImGui::SetWindowFontScale(scale);
-  while (scale > 0.5f && height() > 0.42f * io.DisplaySize.y) ImGui::SetWindowFontScale(scale -= 0.05f);
   ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + wrap);
   ImVec2 lo(1e9f, 1e9f), hi(-1e9f, -1e9f);
   for (const std::string& p : paragraphs) {
@@ -826,11 +843,59 @@ void Viewer::drawLessonBar() {
   }
   ImGui::PopTextWrapPos();
   ImGui::SetWindowFontScale(1);
+  ImGui::PopFont();
   const ImVec2 pos = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
   caption_box_ = {pos.x, pos.y, size.x, size.y};
   caption_text_ = {lo.x, lo.y, hi.x - lo.x, hi.y - lo.y};
   lesson_bar_h_ = size.y;
   ImGui::End();
+  if (close) closeLesson();
+}
+
+void Viewer::drawPresenterOverlays() {
+  // Large type over the views: bottom left of the real view what is shown and its verdict, bottom
+  // left of the dual view the hovered feature (the tooltip's text), legible across a lecture room.
+  const ImGuiWindowFlags fl = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoMove |
+                              ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav |
+                              ImGuiWindowFlags_NoInputs;
+  if (font_large_) ImGui::PushFont(font_large_);
+  auto box = [&](const char* id, int view, auto&& body) {
+    // At the bottom of the view, clear of its legend (top left) and of the object's middle.
+    const auto& r = views_[size_t(view)].rect;
+    ImGui::SetNextWindowPos(ImVec2(r[0] + 8, r[1] + r[3] - 8), ImGuiCond_Always, ImVec2(0, 1));
+    ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(std::max(r[2] - 16, 50.0f), std::max(r[3] * 0.4f, 50.0f)));
+    ImGui::SetNextWindowBgAlpha(0.88f);
+    ImGui::Begin(id, nullptr, fl);
+    ImGui::PushTextWrapPos(std::max(r[2] - 40, 50.0f));
+    body();
+    ImGui::PopTextWrapPos();
+    ImGui::End();
+  };
+  if (model_) {
+    box("##verdict", 0, [&] {
+      if (planMatchesModel() && step_.pair >= 0) {
+        const PairResult& p = plan_->pairs[size_t(step_.pair)];
+        ImGui::Text("pair %s-%s  point %d  roll %s deg", faceLabel(*model_, p.fi).c_str(), faceLabel(*model_, p.fj).c_str(), step_.point,
+                    num(rollDegrees(step_.roll, std::max(1, plan_options_.rolls)), 4).c_str());
+        if (report_.valid) {
+          ImGui::TextColored(kGood, "valid grasp");
+        } else {
+          static const char* names[] = {"1 suitable pair", "2 overlap", "3 pads, no contact", "4 table"};
+          for (int k = 0; k < 4; ++k)
+            if (!report_.criteria[size_t(k)].passed) {
+              ImGui::TextColored(kBad, "not valid: criterion %s", names[k]);
+              ImGui::TextWrapped("%s", report_.criteria[size_t(k)].text.c_str());
+              break;
+            }
+        }
+      } else {
+        ImGui::Text("%s", fs::path(path_).filename().c_str());
+        ImGui::TextColored(kDim, "%zu faces, %s", model_->faces.size(), model_->convex ? "convex" : "concave");
+      }
+    });
+    if (!shown_.empty()) box("##hovered", 1, [&] { ImGui::TextUnformatted(describeLink(*model_, shown_).c_str()); });
+  }
+  if (font_large_) ImGui::PopFont();
 }
 
 }  // namespace dg::viewer

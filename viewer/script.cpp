@@ -37,6 +37,7 @@ const std::map<std::string, Arity>& verbs() {
       {"lesson", {1, 1, true}},        {"lesson-next", {0, 0, false}}, {"lesson-prev", {0, 0, false}},
       {"lesson-step", {1, 1, false}},  {"expect-lesson-step", {1, 1, false}}, {"print-lesson", {0, 0, false}},
       {"close-lesson", {0, 0, false}}, {"origin", {1, 3, false}}, {"zoom", {2, 2, false}},
+      {"presenter", {1, 1, false}},    {"palette", {1, 1, false}},
   };
   return v;
 }

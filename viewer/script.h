@@ -13,7 +13,7 @@
 //   tap right|left|up|down|n|[|]|pagedown|pageup|shift+right|shift+left (a key press and
 //   release before the next frame) |
 //   origin X Y Z | origin centroid (the dualization origin, §3.2: file frame and units) |
-//   zoom real|dual FACTOR (> 1 closer; 1 fits) |
+//   presenter on|off | palette standard|high-contrast | zoom real|dual FACTOR (> 1 closer; 1 fits) |
 //   lesson FILE | lesson-next | lesson-prev | lesson-step K | expect-lesson-step K | close-lesson |
 //   print-lesson (one `lesson step=K/N window=W,H caption_box=X,Y,W,H caption_text=X,Y,W,H` line:
 //   window coordinates of the caption as laid out in the last frame)

@@ -246,6 +246,14 @@ void Viewer::runCommand(const ScriptCommand& c) {
     const double f = scriptNumber(c, 1);
     if (view < 0 || !(f >= 0.05 && f <= 500)) throw Error(where, "zoom real|dual FACTOR with 0.05 <= FACTOR <= 500");
     views_[size_t(view)].zoom = f;
+  } else if (v == "presenter") {
+    if (c.args[0] != "on" && c.args[0] != "off") throw Error(where, "presenter on|off");
+    setPresenter(c.args[0] == "on");
+    wait_frames_ = 3;  // the window becomes full screen over the next frames
+  } else if (v == "palette") {
+    const auto pal = parsePalette(c.args[0]);
+    if (!pal) throw Error(where, "palette standard|high-contrast, got '" + c.args[0] + "'");
+    setScheme(*pal);
   } else if (v == "lesson") {
     openLesson(readLesson(c.args[0]));
   } else if (v == "lesson-next" || v == "lesson-prev" || v == "lesson-step") {

@@ -1,6 +1,7 @@
 #include "viewer/settings.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -68,12 +69,13 @@ std::string formatSettings(const ViewerSettings& s) {
   o << "gripper=" << s.gripper << "\nunit=" << s.unit << "\nrolls=" << s.rolls
     << "\npoints_per_pair=" << s.points_per_pair << "\npad_fraction=" << s.pad_fraction
     << "\nmsaa=" << (s.msaa == 0 ? std::string("auto") : std::to_string(s.msaa))
-    << "\nrotation_mode=" << rotationModeName(s.rotation_mode) << "\n";
+    << "\nrotation_mode=" << rotationModeName(s.rotation_mode) << "\nui_scale=" << s.ui_scale
+    << "\npalette=" << paletteName(s.palette) << "\n";
   for (const std::string& r : s.recent) o << "recent=" << r << "\n";
   return o.str();
 }
 
-ViewerSettings parseSettings(const std::string& text) {
+ViewerSettings parseSettings(const std::string& text, std::vector<std::string>* refused) {
   ViewerSettings s;
   std::istringstream in(text);
   std::string line;
@@ -116,6 +118,13 @@ ViewerSettings parseSettings(const std::string& text) {
     else if (k == "rotation_mode") {
       if (auto m = parseRotationMode(v)) s.rotation_mode = *m;
     }
+    else if (k == "ui_scale") {
+      if (auto x = parseUiScale(v)) s.ui_scale = *x;
+      else if (refused) refused->push_back("ui_scale: expected a number from 1 to 3, got '" + v + "' (using 1)");
+    }
+    else if (k == "palette") {
+      if (auto m = parsePalette(v)) s.palette = *m;
+    }
     else if (k == "recent" && !v.empty() && int(s.recent.size()) < ViewerSettings::kMaxRecent) s.recent.push_back(v);
   }
   return s;
@@ -153,7 +162,7 @@ std::optional<render::RotationMode> parseRotationMode(const std::string& text) {
   return std::nullopt;
 }
 
-ViewerSettings loadSettings(const std::string& path) {
+ViewerSettings loadSettings(const std::string& path, std::vector<std::string>* refused) {
   if (path.empty()) return {};
   // A missing, odd (FIFO, device) or oversized settings file is no settings file.
   std::string text;
@@ -162,7 +171,31 @@ ViewerSettings loadSettings(const std::string& path) {
   } catch (const Error&) {
     return {};
   }
-  return parseSettings(text);
+  std::vector<std::string> why;
+  ViewerSettings s = parseSettings(text, &why);
+  if (refused)
+    for (const std::string& w : why) refused->push_back(path + ": " + w);
+  return s;
+}
+
+const char* paletteName(render::palette::Scheme s) {
+  return s == render::palette::Scheme::high_contrast ? "high-contrast" : "standard";
+}
+
+std::optional<render::palette::Scheme> parsePalette(const std::string& text) {
+  if (text == "standard") return render::palette::Scheme::standard;
+  if (text == "high-contrast") return render::palette::Scheme::high_contrast;
+  return std::nullopt;
+}
+
+std::optional<float> parseUiScale(const std::string& text) {
+  try {
+    size_t used = 0;
+    const double x = std::stod(text, &used);
+    if (used == text.size() && std::isfinite(x) && x >= kMinUiScale && x <= kMaxUiScale) return float(x);
+  } catch (const std::exception&) {
+  }
+  return std::nullopt;
 }
 
 void saveSettings(const std::string& path, const ViewerSettings& s) {

@@ -7,6 +7,7 @@
 
 #include "render/camera.h"
 #include "render/model_scene.h"
+#include "render/palette.h"
 
 namespace dg::viewer {
 
@@ -41,6 +42,10 @@ struct ViewerSettings {
   int msaa = 0;
   // How a left drag turns the views: turntable (world up stays up) or arcball (free, with roll).
   render::RotationMode rotation_mode = render::RotationMode::turntable;
+  // The size of the panels' type, buttons and labels: 1 to 3 (× the monitor's content scale).
+  float ui_scale = 1;
+  // The scenes' colours (render/palette.h): the standard palette or its high-contrast variant.
+  render::palette::Scheme palette = render::palette::Scheme::standard;
   static constexpr int kMaxRecent = 10;
 };
 
@@ -49,9 +54,16 @@ struct ViewerSettings {
 // when none of those variables is set.
 std::string settingsPath();
 // Reads settings; a missing file gives the defaults, unknown keys and bad values are skipped.
-ViewerSettings loadSettings(const std::string& path);
+// A ui_scale outside 1 to 3 is refused: one line for it in `refused` (when given), the default kept.
+ViewerSettings loadSettings(const std::string& path, std::vector<std::string>* refused = nullptr);
 std::string formatSettings(const ViewerSettings& s);
-ViewerSettings parseSettings(const std::string& text);
+ViewerSettings parseSettings(const std::string& text, std::vector<std::string>* refused = nullptr);
+// "standard" / "high-contrast"; parsePalette gives nullopt for any other text.
+const char* paletteName(render::palette::Scheme s);
+std::optional<render::palette::Scheme> parsePalette(const std::string& text);
+// The UI scale from text: a number from kMinUiScale to kMaxUiScale, else nullopt.
+inline constexpr float kMinUiScale = 1, kMaxUiScale = 3;
+std::optional<float> parseUiScale(const std::string& text);
 // Writes the file (creating its directory); throws dg::Error naming the path on failure.
 void saveSettings(const std::string& path, const ViewerSettings& s);
 // Moves `path` to the front of the recent list (absolute path, no duplicates, capped).

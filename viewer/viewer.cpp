@@ -80,7 +80,12 @@ void writeIds(const std::string& path, const render::IdImage& ids) {
 
 Viewer::Viewer(const ViewerOptions& o) : options_(o) {
   settings_path_ = o.no_settings ? "" : (o.settings_file.empty() ? settingsPath() : o.settings_file);
-  settings_ = loadSettings(settings_path_);
+  std::vector<std::string> refused;  // settings the file holds out of range (ui_scale)
+  settings_ = loadSettings(settings_path_, &refused);
+  for (const std::string& r : refused) std::fprintf(stderr, "dualgrasp view: %s\n", r.c_str());
+  if (o.ui_scale > 0) settings_.ui_scale = std::clamp(o.ui_scale, kMinUiScale, kMaxUiScale);  // app/ refuses the rest
+  if (!o.palette.empty())
+    if (const auto pal = parsePalette(o.palette)) settings_.palette = *pal;
   if (!o.gripper.empty()) settings_.gripper = o.gripper;
   if (!o.unit.empty()) settings_.unit = o.unit;
   if (o.width > 0) settings_.width = o.width;
@@ -132,15 +137,15 @@ Viewer::Viewer(const ViewerOptions& o) : options_(o) {
   io.LogFilename = nullptr;
   float xs = 1, ys = 1;
   glfwGetWindowContentScale(window_, &xs, &ys);
-  ui_scale_ = std::clamp(std::max(xs, ys), 1.0f, 4.0f);
+  ui_scale_ = std::clamp(std::max(xs, ys), 1.0f, 4.0f) * settings_.ui_scale;
   const char* font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
-  if (fs::exists(font)) io.Fonts->AddFontFromFileTTF(font, 15.0f * ui_scale_);
-  else io.FontGlobalScale = ui_scale_;
-  ImGui::StyleColorsLight();
-  ImGuiStyle& st = ImGui::GetStyle();
-  st.WindowRounding = 0;
-  st.FrameRounding = 2;
-  st.ScaleAllSizes(ui_scale_);
+  if (fs::exists(font)) {
+    io.Fonts->AddFontFromFileTTF(font, 15.0f * ui_scale_);
+    font_large_ = io.Fonts->AddFontFromFileTTF(font, 36.0f * ui_scale_);  // presenter mode
+  } else {
+    io.FontGlobalScale = ui_scale_;
+  }
+  setScheme(settings_.palette);
   if (!ImGui_ImplGlfw_InitForOpenGL(window_, true) || !ImGui_ImplOpenGL3_Init("#version 330 core"))
     throw Error("view", "the ImGui GLFW/OpenGL3 backends failed to start");
   imgui_ready_ = true;
@@ -159,6 +164,8 @@ Viewer::Viewer(const ViewerOptions& o) : options_(o) {
     load_line_ = 0;
   }
   if (lesson) openLesson(std::move(*lesson));
+  if (!refused.empty()) error_ = refused.front();
+  if (o.presenter) setPresenter(true);
 }
 
 Viewer::~Viewer() {
@@ -432,6 +439,7 @@ void Viewer::rebuildScenes() {
     }
     if (!t.legend)
       for (View& v : views_) v.scene.legend.clear(), v.scene.notes.clear();
+    for (View& v : views_) render::palette::applyScheme(v.scene, settings_.palette);
   }
   prebuilt_.reset();
   prebuilt_model_.reset();
@@ -456,7 +464,7 @@ void Viewer::rebuildScenes() {
 
 void Viewer::recolourFaces(const std::vector<int>& faces, bool lit) {
   if (!views_[0].gpu || faces.empty()) return;
-  const render::Color c = render::palette::kHighlightFace;
+  const render::Color c = render::palette::inScheme(render::palette::kHighlightFace, settings_.palette);
   std::vector<render::TriangleVertex> buf;
   for (int f : faces) {
     const auto [b, e] = runsOf(face_runs_, f);
@@ -492,11 +500,50 @@ void Viewer::applyHighlight(const std::vector<Link>& links) {
   views_[0].lit_scene = std::move(h.real);
   views_[1].lit_scene = std::move(h.dual);
   for (int v = 0; v < 2; ++v) {
+    render::palette::applyScheme(views_[v].lit_scene, settings_.palette);
     views_[v].lit_gpu = std::make_unique<render::GpuScene>(views_[v].lit_scene);
     if (h.any && t.legend)
-      views_[v].scene.legend.push_back({render::palette::kHighlight, "highlighted",
+      views_[v].scene.legend.push_back({render::palette::inScheme(render::palette::kHighlight, settings_.palette), "highlighted",
                                   v == 0 ? render::LegendEntry::Shape::Swatch : render::LegendEntry::Shape::Dot});
   }
+}
+
+// ---- presenter mode and palette -------------------------------------------------------------
+
+void Viewer::setPresenter(bool on) {
+  if (on == presenter_) return;
+  presenter_ = on;
+  // Full screen on the primary monitor at its own video mode; back to the window as it was.
+  GLFWmonitor* monitor = glfwGetPrimaryMonitor();
+  const GLFWvidmode* mode = monitor ? glfwGetVideoMode(monitor) : nullptr;
+  if (on) {
+    glfwGetWindowPos(window_, &windowed_[0], &windowed_[1]);
+    glfwGetWindowSize(window_, &windowed_[2], &windowed_[3]);
+    if (mode) glfwSetWindowMonitor(window_, monitor, 0, 0, mode->width, mode->height, mode->refreshRate);
+  } else if (windowed_[2] > 0) {
+    glfwSetWindowMonitor(window_, nullptr, windowed_[0], windowed_[1], windowed_[2], windowed_[3], 0);
+  }
+  message_ = on ? "presenter mode (F5 or Esc leaves it)" : "";
+  view_dirty_ = true;
+  wake_frames_ = 3;
+}
+
+void Viewer::setScheme(render::palette::Scheme scheme) {
+  settings_.palette = scheme;
+  scenes_dirty_ = true;
+  // The panels follow: black type on white for the high-contrast palette.
+  ImGuiStyle st;
+  ImGui::StyleColorsLight(&st);
+  st.WindowRounding = 0;
+  st.FrameRounding = 2;
+  st.ScaleAllSizes(ui_scale_);
+  if (scheme == render::palette::Scheme::high_contrast) {
+    st.Colors[ImGuiCol_Text] = ImVec4(0, 0, 0, 1);
+    st.Colors[ImGuiCol_WindowBg] = st.Colors[ImGuiCol_PopupBg] = st.Colors[ImGuiCol_ChildBg] = ImVec4(1, 1, 1, 1);
+    st.Colors[ImGuiCol_Border] = ImVec4(0, 0, 0, 1);
+    st.WindowBorderSize = st.FrameBorderSize = 1.5f * ui_scale_;
+  }
+  ImGui::GetStyle() = st;
 }
 
 // ---- cameras --------------------------------------------------------------------------------
@@ -539,9 +586,10 @@ void Viewer::orbitDrag(int v, double x0, double y0, double x1, double y1) {
 // ---- layout and input -----------------------------------------------------------------------
 
 void Viewer::layout(int ww, int wh) {
-  panel_w_ = std::clamp(settings_.panel_width * ui_scale_, 200.0f, std::max(200.0f, 0.45f * float(ww)));
+  // Presenter mode: no sidebar, no menu bar, the views fill the screen above the lesson bar.
+  panel_w_ = presenter_ ? 0.0f : std::clamp(settings_.panel_width * ui_scale_, 200.0f, std::max(200.0f, 0.45f * float(ww)));
   const float x0 = panel_w_, w = std::max(float(ww) - x0, 2.0f);
-  const float top = menu_h_, h = std::max(float(wh) - top - (lesson_ ? lesson_bar_h_ : 0.0f), 2.0f);
+  const float top = presenter_ ? 0.0f : menu_h_, h = std::max(float(wh) - top - (lesson_ ? lesson_bar_h_ : 0.0f), 2.0f);
   split_x_ = x0 + std::clamp(settings_.split, 0.1f, 0.9f) * w;
   views_[0].rect = {x0, top, std::max(split_x_ - x0 - 2, 1.0f), h};
   views_[1].rect = {split_x_ + 2, top, std::max(x0 + w - split_x_ - 2, 1.0f), h};
@@ -774,8 +822,11 @@ void Viewer::onKeyPress(int key, bool repeat, int mods) {
       if (show_help_) show_help_ = false;
       else if (loader_.pending()) cancelLoad();
       else if (job_.running()) job_.cancel();
-      else error_.clear(), selected_ = {};
+      else if (!error_.empty()) error_.clear();
+      else if (presenter_) setPresenter(false);
+      else selected_ = {};
       break;
+    case GLFW_KEY_F5: setPresenter(!presenter_); break;
     // Canonical views: 1 front (−z… looking along −z), 2 right side, 3 top, 4 back, 0 the default.
     // In arcball mode they set the same views (no roll).
     case GLFW_KEY_1: setView(0, 0); break;
@@ -831,7 +882,8 @@ void Viewer::renderFrame() {
     // max_labels faces) and screenshot-ids. Hover picking renders its own pixel (pickId).
     fo.id_pass = labels_need_ids_ || (capture && !ids_path_.empty());
     fo.read_color = capture;
-    fo.text_scale = 1.6f * ui_scale_;
+    fo.text_scale = 1.6f * ui_scale_ * (presenter_ ? 1.35f : 1.0f);  // labels and legends
+    fo.background = render::palette::inScheme(render::palette::kBackground, settings_.palette);
     // Panels go into the frame only for a screenshot (they are part of it); otherwise they are
     // drawn on the window after the present, so the next panel-only frame can reuse the views.
     std::function<void()> ui;
@@ -966,7 +1018,7 @@ int Viewer::run() {
     glfwGetFramebufferSize(window_, &fb_w_, &fb_h_);
     if (ww <= 0 || wh <= 0 || fb_w_ <= 0 || fb_h_ <= 0) continue;  // minimised
     fb_scale_ = double(fb_w_) / ww;
-    settings_.width = ww, settings_.height = wh;
+    if (!presenter_) settings_.width = ww, settings_.height = wh;  // full screen is not the window's size
     samples_ = msaaFor(settings_.msaa, gl_renderer_);
 
     const auto t0 = clock::now();

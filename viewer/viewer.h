@@ -21,9 +21,11 @@
 #include "viewer/stepping.h"
 #include "core/roll_intervals.h"
 #include "render/context.h"
+#include "render/palette.h"
 #include "render/renderer.h"
 
 struct GLFWwindow;
+struct ImFont;
 
 namespace dg::viewer {
 
@@ -31,6 +33,9 @@ struct ViewerOptions {
   std::string file;    // opened at start (optional)
   std::string script;  // --script FILE: run its commands, then exit
   std::string lesson;  // --lesson FILE: open it at its first step (parsed before the window opens)
+  bool presenter = false;  // --presenter: start in presenter mode (full screen, large type)
+  float ui_scale = 0;      // --ui-scale, 1 to 3; 0: the settings file's
+  std::string palette;     // --palette standard|high-contrast; empty: the settings file's
   std::string gripper, unit;  // override the persisted gripper choice when set
   int width = 0, height = 0;  // window size; 0: the persisted one
   // Settings file; empty: settingsPath(). `no_settings` neither reads nor writes it.
@@ -176,6 +181,11 @@ private:
   void startTransition(const LessonState& from, int step);
   void transitionFrame();                // interpolates camera, origin and roll (§ docs/LESSONS.md)
   void drawLessonBar();                  // panels.cpp: title, step k / n, caption, buttons
+  // ---- presenter mode (viewer.cpp, panels.cpp): full screen on the primary monitor, the
+  // sidebar and menu bar hidden, the caption, the verdict and the hovered feature in large type.
+  void setPresenter(bool on);
+  void drawPresenterOverlays();
+  void setScheme(render::palette::Scheme scheme);  // the scenes' palette (render/palette.h)
 
   ViewerOptions options_;
   std::string settings_path_;
@@ -386,6 +396,11 @@ private:
   // The caption as laid out in the last frame, window coordinates (script `print-lesson`).
   std::array<float, 4> caption_box_{}, caption_text_{};
   float lesson_bar_h_ = 0;  // the lesson bar's height in the last frame (the views end above it)
+
+  // Presenter mode.
+  bool presenter_ = false;
+  std::array<int, 4> windowed_{};  // the window's x, y, width, height before full screen
+  ImFont* font_large_ = nullptr;   // the presenter's type: 2.4 × the panels' size
 };
 
 }  // namespace dg::viewer

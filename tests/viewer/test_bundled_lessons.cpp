@@ -125,6 +125,30 @@ TEST_F(BundledLessons, EveryStepRunsDrawsAndItsCaptionFitsAtTheDefaultSize) {
   }
 }
 
+TEST_F(BundledLessons, InPresenterModeAt1920x1080EveryCaptionFits) {
+  // Presenter mode is full screen: the screen of the documented test command (xvfb-run -a -s
+  // "-screen 0 1920x1080x24") gives the lecture room's 1920 x 1080.
+  for (const std::string& f : lessonFiles()) {
+    SCOPED_TRACE(f);
+    const int n = int(viewer::readLesson(f).steps.size());
+    std::string script;
+    std::vector<std::string> shots;
+    for (int k = 1; k <= n; ++k) {
+      shots.push_back(p("presenter-" + fs::path(f).stem().string() + "-" + std::to_string(k) + ".png"));
+      script += "lesson-step " + std::to_string(k) + "\nexpect-no-error\nprint-lesson\nscreenshot " + shots.back() + "\n";
+    }
+    script += "quit\n";
+    const std::string s = dir.file("run.txt", script);
+    const RunResult r = runDualgrasp("view --presenter --lesson '" + f + "' --script '" + s + "' --settings '" + p("settings.ini") + "'", 300);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::vector<CaptionLayout> layouts = captionLines(r.out);
+    ASSERT_FALSE(layouts.empty());
+    if (layouts[0].win_w != 1920 || layouts[0].win_h != 1080)
+      GTEST_SKIP() << "the X screen is " << layouts[0].win_w << "x" << layouts[0].win_h << ", not 1920x1080: run under xvfb-run -a -s \"-screen 0 1920x1080x24\"";
+    expectCaptionsFit(layouts, shots, n, 1920, 1080);
+  }
+}
+
 TEST(PlannerLesson, QuotesThePlannersCounts) {
   const RunResult plan = runDualgrasp("plan '" + kAssets + "fig1-offcentre-notch.obj' --json -", 120);
   ASSERT_EQ(plan.status, 0) << plan.err;
