@@ -3,6 +3,10 @@
 #include <filesystem>
 #include <iostream>
 
+#include "render/gl.h"  // before GLFW: the GL loader's header must come first
+
+#include <GLFW/glfw3.h>
+
 #include "viewer/viewer.h"
 #include "core/error.h"
 
@@ -54,6 +58,7 @@ void Viewer::scriptStep() {
     return;
   }
   if (!screenshot_path_.empty()) return;  // the pending screenshot is taken first
+  if (lessonBusy()) return;                // a lesson step runs or its transition plays
   if (script_pos_ >= script_.size()) {
     quit_ = true;
     return;
@@ -229,12 +234,58 @@ void Viewer::runCommand(const ScriptCommand& c) {
     }
     setPairFilter(f);
   } else if (v == "tap") {
-    if (!tapKey(c.args[0])) throw Error(where, "tap: expected right, left, up, down, n, [ or ], got '" + c.args[0] + "'");
+    if (!tapKey(c.args[0])) throw Error(where, "tap: expected right, left, up, down, n, [, ], pagedown, pageup, shift+right or shift+left, got '" + c.args[0] + "'");
+  } else if (v == "origin") {
+    std::optional<Vec3> o;
+    if (c.args.size() == 3) o = Vec3(scriptNumber(c, 0), scriptNumber(c, 1), scriptNumber(c, 2));
+    else if (c.args.size() != 1 || c.args[0] != "centroid") throw Error(where, "origin X Y Z (file units) or origin centroid");
+    std::string why;
+    if (!setDualizationOrigin(o, &why)) throw Error(where, "origin refused: " + why);
+  } else if (v == "zoom") {
+    const int view = c.args[0] == "real" ? 0 : c.args[0] == "dual" ? 1 : -1;
+    const double f = scriptNumber(c, 1);
+    if (view < 0 || !(f >= 0.05 && f <= 500)) throw Error(where, "zoom real|dual FACTOR with 0.05 <= FACTOR <= 500");
+    views_[size_t(view)].zoom = f;
+  } else if (v == "presenter") {
+    if (c.args[0] != "on" && c.args[0] != "off") throw Error(where, "presenter on|off");
+    setPresenter(c.args[0] == "on");
+    wait_frames_ = 3;  // the window becomes full screen over the next frames
+  } else if (v == "palette") {
+    const auto pal = parsePalette(c.args[0]);
+    if (!pal) throw Error(where, "palette standard|high-contrast, got '" + c.args[0] + "'");
+    setScheme(*pal);
+  } else if (v == "lesson") {
+    openLesson(readLesson(c.args[0]));
+  } else if (v == "lesson-next" || v == "lesson-prev" || v == "lesson-step") {
+    if (!lesson_) throw Error(where, "no lesson is open");
+    const int n = int(lesson_->steps.size());
+    const int k = v == "lesson-step" ? scriptInt(c, 0) - 1 : lesson_step_ + (v == "lesson-next" ? 1 : -1);
+    if (k < 0 || k >= n) throw Error(where, "lesson step " + std::to_string(k + 1) + " out of range (1 to " + std::to_string(n) + ")");
+    lessonGo(k);
+  } else if (v == "expect-lesson-step") {
+    if (!lesson_) throw Error(where, "no lesson is open");
+    if (lesson_step_ + 1 != scriptInt(c, 0)) throw Error(where, "the lesson is at step " + std::to_string(lesson_step_ + 1));
+  } else if (v == "close-lesson") {
+    if (!lesson_) throw Error(where, "no lesson is open");
+    closeLesson();
+  } else if (v == "print-lesson") {
+    if (!lesson_) throw Error(where, "no lesson is open");
+    int ww = 0, wh = 0;
+    glfwGetWindowSize(window_, &ww, &wh);
+    const auto& b = caption_box_;
+    const auto& t = caption_text_;
+    std::printf("lesson step=%d/%zu window=%d,%d caption_box=%.1f,%.1f,%.1f,%.1f caption_text=%.1f,%.1f,%.1f,%.1f\n", lesson_step_ + 1,
+                lesson_->steps.size(), ww, wh, b[0], b[1], b[2], b[3], t[0], t[1], t[2], t[3]);
+    std::fflush(stdout);
   } else if (v == "print-step") {
     needPlan();
     const int fi = step_.pair >= 0 ? plan_->pairs[size_t(step_.pair)].fi : -1;
     const int fj = step_.pair >= 0 ? plan_->pairs[size_t(step_.pair)].fj : -1;
-    std::printf("step pair=%d fi=%d fj=%d point=%d roll=%d\n", step_.pair, fi, fj, step_.point, step_.roll);
+    if (pose_dirty_) updatePose();
+    // The pose's first failing reason (core/validity.h names), from the roll sweep of its point.
+    const bool swept = step_.roll >= 0 && step_.roll < int(sweep_.size());
+    const std::string verdict = report_.valid ? "valid" : swept ? reasonName(sweep_[size_t(step_.roll)].reason) : "none";
+    std::printf("step pair=%d fi=%d fj=%d point=%d roll=%d verdict=%s\n", step_.pair, fi, fj, step_.point, step_.roll, verdict.c_str());
     std::fflush(stdout);
   } else if (v == "fit") {
     fit();
