@@ -33,32 +33,46 @@ inline std::uint64_t cellHash(const CellKey& k) {
   return h ^ (h >> 29);
 }
 
-// Open-addressing map cell -> int in one flat allocation (a node-based map allocates per cell).
+// Open-addressing map cell -> the most recent welded id in it, in one flat array of ids: a
+// slot's key is the cell of the welded point it holds (`cell_of`), so the table stores no keys
+// and grows with the number of occupied cells, not with the input's point count (an STL file
+// repeats each point about six times; a table sized by its points was most of the weld's time,
+// spent first-touching memory).
 class CellTable {
 public:
-  explicit CellTable(std::size_t n) {
+  CellTable(std::size_t expected_cells, const std::vector<CellKey>& cell_of) : cell_of_(cell_of) {
     std::size_t cap = 16;
-    while (cap < 2 * n + 16) cap *= 2;
-    mask_ = cap - 1;
-    keys_.resize(cap);
-    values_.assign(cap, -1);
+    while (cap < 2 * expected_cells) cap *= 2;
+    resize(cap);
   }
-  // The slot of `key`: values()[slot] is −1 when the cell is empty.
+  // The slot of `key`: value(slot) is −1 when the cell is empty.
   std::size_t slot(const CellKey& key) const {
     std::size_t i = cellHash(key) & mask_;
-    while (values_[i] >= 0 && !(keys_[i] == key)) i = (i + 1) & mask_;
+    while (ids_[i] >= 0 && !(cell_of_[std::size_t(ids_[i])] == key)) i = (i + 1) & mask_;
     return i;
   }
-  int value(std::size_t slot) const { return values_[slot]; }
-  void set(std::size_t slot, const CellKey& key, int value) {
-    keys_[slot] = key;
-    values_[slot] = value;
+  int value(std::size_t slot) const { return ids_[slot]; }
+  // Sets the slot (from slot(key)) to welded id `id`, whose cell is key; may move the slots.
+  void set(std::size_t at, int id) {
+    const bool fresh = ids_[at] < 0;
+    ids_[at] = id;
+    if (fresh && 2 * ++used_ > ids_.size()) {
+      std::vector<int> old;
+      old.swap(ids_);
+      resize(2 * old.size());
+      for (int w : old)
+        if (w >= 0) ids_[slot(cell_of_[std::size_t(w)])] = w;
+    }
   }
 
 private:
-  std::size_t mask_ = 0;
-  std::vector<CellKey> keys_;
-  std::vector<int> values_;
+  void resize(std::size_t cap) {
+    mask_ = cap - 1;
+    ids_.assign(cap, -1);
+  }
+  const std::vector<CellKey>& cell_of_;
+  std::size_t mask_ = 0, used_ = 0;
+  std::vector<int> ids_;
 };
 
 }  // namespace
@@ -72,7 +86,10 @@ std::vector<int> weldVertices(const std::vector<Vec3>& pts, double tol, double d
   Vec3 lo = pts.empty() ? Vec3::Zero() : pts[0];
   for (const Vec3& p : pts) lo = lo.cwiseMin(p);
 
-  CellTable head(n);  // cell -> most recent welded id in it
+  // Reserved for every point, touched only as welded points appear.
+  std::vector<CellKey> cell_of;  // welded id -> its cell
+  cell_of.reserve(n);
+  CellTable head(n / 8, cell_of);  // cell -> most recent welded id in it
   std::vector<int> next;  // welded id -> next welded id in the same cell
   next.reserve(n);
   welded.clear();
@@ -102,7 +119,8 @@ std::vector<int> weldVertices(const std::vector<Vec3>& pts, double tol, double d
       const CellKey own{c[0], c[1], c[2]};
       const std::size_t slot = head.slot(own);
       next.push_back(head.value(slot));
-      head.set(slot, own, found);
+      cell_of.push_back(own);
+      head.set(slot, found);
     }
     map[i] = found;
   }
