@@ -102,9 +102,8 @@ int orient2dExact(double ax, double ay, double bx, double by, double cx, double 
   return det.sign();
 }
 
-// Sign of det[b−a, c−a, d−a]: > 0 when d lies on the side of plane abc that its normal
-// (b−a)×(c−a) points to. Floating-point with an error bound, exact when the bound is not met.
-int orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+// The sign of det[b−a, c−a, d−a] where floating point alone settles it, else 0 (undecided).
+int orient3dFiltered(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, bool* zero_permanent = nullptr) {
   const Vec3 ba = b - a, ca = c - a, da = d - a;
   const double t0 = ca.y() * da.z(), t1 = ca.z() * da.y();
   const double t2 = ca.z() * da.x(), t3 = ca.x() * da.z();
@@ -116,7 +115,16 @@ int orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
   const double bound = 1e-15 * permanent;  // above Shewchuk's 7.8e-16 for this evaluation
   if (det > bound) return 1;
   if (det < -bound) return -1;
-  if (permanent == 0) return 0;
+  if (zero_permanent) *zero_permanent = permanent == 0;
+  return 0;
+}
+
+// Sign of det[b−a, c−a, d−a]: > 0 when d lies on the side of plane abc that its normal
+// (b−a)×(c−a) points to. Floating-point with an error bound, exact when the bound is not met.
+int orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  bool zero = false;
+  const int sign = orient3dFiltered(a, b, c, d, &zero);
+  if (sign != 0 || zero) return sign;
   return orient3dExact(a, b, c, d);
 }
 
@@ -223,8 +231,16 @@ bool triangleMeetsBox(const Vec3& a, const Vec3& b, const Vec3& c, const Box& bo
   return true;
 }
 
+// Besides its box, a node bounds its triangles in an oriented box: along each of three
+// orthonormal `axes` (its largest triangle's unit normal, longest edge, and their cross
+// product) every vertex lies in [slo, shi]. Boxes of long triangles lying diagonally in parallel
+// slabs (a gear's or a comb's needle-thin teeth, side by side or in one plane) all overlap;
+// these do not.
 struct Node {
   Box box;
+  std::array<Vec3, 3> axes{Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()};
+  std::array<double, 3> slo{}, shi{};
+  double largest = -1;        // twice the area of the triangle that gave the axes
   int left = -1, right = -1;  // children, or −1 for a leaf
   int begin = 0, end = 0;     // leaf: range in the triangle order
   int common = -1;            // a vertex (canonical id) of every triangle below, or −1
@@ -284,6 +300,8 @@ public:
     boxes_.resize(size_t(nt));
     order_.resize(size_t(nt));
     loose_.resize(size_t(nt));
+    area2_.resize(size_t(nt));
+    normal_.resize(size_t(nt));
     for (int t = 0; t < nt; ++t) {
       const auto& T = m.triangles[size_t(t)];
       for (int k = 0; k < 3; ++k) {
@@ -299,6 +317,9 @@ public:
       const double twice_area =
           (m.positions[size_t(T[1])] - m.positions[size_t(T[0])]).cross(m.positions[size_t(T[2])] - m.positions[size_t(T[0])]).norm();
       loose_[size_t(t)] = !(twice_area >= 0.25 * ext[1] * ext[2]);
+      const Vec3 n = (m.positions[size_t(T[1])] - m.positions[size_t(T[0])]).cross(m.positions[size_t(T[2])] - m.positions[size_t(T[0])]);
+      area2_[size_t(t)] = std::isfinite(twice_area) ? twice_area : 0;
+      normal_[size_t(t)] = twice_area > 0 && std::isfinite(twice_area) ? Vec3(n / twice_area) : Vec3::UnitX();
     }
   }
 
@@ -485,6 +506,82 @@ private:
 
   // ---- pairs that share nothing ----
 
+  // [min, max] of a·x over triangle t's corners.
+  std::pair<double, double> triangleSpan(int t, const Vec3& a) const {
+    const auto& T = m_.triangles[size_t(t)];
+    const auto& P = m_.positions;
+    const double d0 = a.dot(P[size_t(T[0])]), d1 = a.dot(P[size_t(T[1])]), d2 = a.dot(P[size_t(T[2])]);
+    return {std::min({d0, d1, d2}), std::max({d0, d1, d2})};
+  }
+
+  // Triangle t's unit normal, unit longest edge and their cross product (the x, y, z axes for
+  // a degenerate triangle).
+  std::array<Vec3, 3> triangleAxes(int t) const {
+    const auto& T = m_.triangles[size_t(t)];
+    const auto& P = m_.positions;
+    if (!(area2_[size_t(t)] > 0)) return {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()};
+    Vec3 e = P[size_t(T[1])] - P[size_t(T[0])];
+    for (const Vec3& f : {Vec3(P[size_t(T[2])] - P[size_t(T[1])]), Vec3(P[size_t(T[0])] - P[size_t(T[2])])})
+      if (f.squaredNorm() > e.squaredNorm()) e = f;
+    const Vec3& n = normal_[size_t(t)];
+    e = (e - n * n.dot(e)).normalized();
+    return {n, e, n.cross(e)};
+  }
+
+  // An interval holding a·x for every vertex x below node c (a unit): the tighter of what c's
+  // box gives and what its oriented box gives along its axis b = ±c.axes[k] nearest a,
+  // a·x = b·x + (a − b)·x with (a − b)·x bounded over the box. Widened by slack_, far above the
+  // rounding of these dot products (~1e-16 of the coordinates): the bound never excludes a
+  // vertex, whatever a is.
+  std::pair<double, double> span(const Node& c, const Vec3& a) const {
+    const Vec3 centre = 0.5 * (c.box.lo + c.box.hi), half = 0.5 * (c.box.hi - c.box.lo);
+    const double ac = a.dot(centre), ar = a.cwiseAbs().dot(half);
+    size_t k = 0;
+    double best = -1;
+    for (size_t j = 0; j < 3; ++j)
+      if (std::abs(a.dot(c.axes[j])) > best) best = std::abs(a.dot(c.axes[j])), k = j;
+    const bool flip = a.dot(c.axes[k]) < 0;
+    const Vec3 b = flip ? Vec3(-c.axes[k]) : c.axes[k];
+    const double l = flip ? -c.shi[k] : c.slo[k], h = flip ? -c.slo[k] : c.shi[k];
+    const Vec3 d = a - b;
+    const double dc = d.dot(centre), dr = d.cwiseAbs().dot(half);
+    return {std::max(ac - ar, l + dc - dr) - slack_, std::min(ac + ar, h + dc + dr) + slack_};
+  }
+
+  // Nodes whose oriented boxes show that no vertex of one comes near the other's.
+  bool slabsSeparate(const Node& a, const Node& b) const {
+    for (size_t k = 0; k < 3; ++k) {
+      const auto [blo, bhi] = span(b, a.axes[k]);
+      if (bhi < a.slo[k] || blo > a.shi[k]) return true;
+      const auto [alo, ahi] = span(a, b.axes[k]);
+      if (ahi < b.slo[k] || alo > b.shi[k]) return true;
+    }
+    return false;
+  }
+
+  // Triangle s wholly outside node b's oriented box.
+  bool offSlab(int s, const Node& b) const {
+    for (size_t k = 0; k < 3; ++k) {
+      const auto [lo, hi] = triangleSpan(s, b.axes[k]);
+      if (hi < b.slo[k] || lo > b.shi[k]) return true;
+    }
+    return false;
+  }
+
+  // Triangle t wholly, and certainly (by the orientation filter), on one side of s's plane.
+  bool beyondPlane(int s, int t) const {
+    const auto& S = m_.triangles[size_t(s)];
+    const auto& T = m_.triangles[size_t(t)];
+    const auto& P = m_.positions;
+    int side = 0;
+    for (int k = 0; k < 3; ++k) {
+      const int o = orient3dFiltered(P[size_t(S[0])], P[size_t(S[1])], P[size_t(S[2])], P[size_t(T[size_t(k)])]);
+      if (o == 0 || (side != 0 && o != side)) return false;
+      side = o;
+    }
+    return true;
+  }
+
   // Median split of the box centres along their widest spread; node boxes bottom-up.
   struct Item {
     Vec3 centre2;  // lo + hi of the triangle's box
@@ -502,6 +599,26 @@ private:
         order_[size_t(i)] = items[size_t(i)].t;
         n.box.add(boxes_[size_t(order_[size_t(i)])]);
         n.first = std::min(n.first, order_[size_t(i)]);
+      }
+      int big = order_[size_t(begin)];
+      for (int i = begin; i < end; ++i) {
+        const int t = order_[size_t(i)];
+        if (area2_[size_t(t)] > n.largest) {
+          n.largest = area2_[size_t(t)];
+          big = t;
+        }
+      }
+      n.axes = triangleAxes(big);
+      for (int k = 0; k < 3; ++k) {
+        n.slo[size_t(k)] = std::numeric_limits<double>::infinity();
+        n.shi[size_t(k)] = -n.slo[size_t(k)];
+        for (int i = begin; i < end; ++i) {
+          const auto [lo, hi] = triangleSpan(order_[size_t(i)], n.axes[size_t(k)]);
+          n.slo[size_t(k)] = std::min(n.slo[size_t(k)], lo);
+          n.shi[size_t(k)] = std::max(n.shi[size_t(k)], hi);
+        }
+        n.slo[size_t(k)] -= slack_;
+        n.shi[size_t(k)] += slack_;
       }
       for (int v : corners_[size_t(order_[size_t(begin)])]) {
         bool all = true;
@@ -528,6 +645,18 @@ private:
     n.right = r;
     n.box = nodes_[size_t(l)].box;
     n.box.add(nodes_[size_t(r)].box);
+    {
+      const Node &L = nodes_[size_t(l)], &R = nodes_[size_t(r)];
+      const Node& big = L.largest >= R.largest ? L : R;
+      n.largest = big.largest;
+      n.axes = big.axes;
+      for (size_t k = 0; k < 3; ++k) {
+        const auto [llo, lhi] = span(L, n.axes[k]);
+        const auto [rlo, rhi] = span(R, n.axes[k]);
+        n.slo[k] = std::min(llo, rlo);
+        n.shi[k] = std::max(lhi, rhi);
+      }
+    }
     n.common = nodes_[size_t(l)].common == nodes_[size_t(r)].common ? nodes_[size_t(l)].common : -1;
     n.first = std::min(nodes_[size_t(l)].first, nodes_[size_t(r)].first);
     return id;
@@ -565,6 +694,7 @@ private:
     const Node* B = &nodes_[size_t(t.b)];
     if (!A->box.overlaps(B->box)) return;
     if (A->common >= 0 && A->common == B->common) return;
+    if (slabsSeparate(*A, *B)) return;
     if (!A->leaf() && !B->leaf()) {
       if (A->box.size() >= B->box.size()) {
         out.push_back({A->left, t.b, kAllSlots});
@@ -587,7 +717,7 @@ private:
       const unsigned bit = 1u << (i - A->begin);
       const int s = order_[size_t(i)];
       if ((t.mask & bit) && !(B->common >= 0 && has(s, B->common)) && boxes_[size_t(s)].overlaps(B->box) &&
-          (!loose_[size_t(s)] || meetsBox(s, B->box)))
+          !offSlab(s, *B) && (!loose_[size_t(s)] || meetsBox(s, B->box)))
         mask |= bit;
     }
     if (mask == 0) return;
@@ -603,6 +733,7 @@ private:
 
   void leafPair(int s, int t, Found& f) {
     if (sharesAny(s, t) || !boxes_[size_t(s)].overlaps(boxes_[size_t(t)])) return;
+    if (beyondPlane(s, t) || beyondPlane(t, s)) return;  // parallel slabs end here
     if (work_.fetch_add(1, std::memory_order_relaxed) > budget_) {
       aborted_.store(true, std::memory_order_relaxed);
       return;
@@ -724,6 +855,8 @@ private:
   std::vector<std::array<int, 3>> corners_;  // each triangle's corners as canonical vertex ids
   std::vector<Box> boxes_;
   std::vector<char> loose_;  // the triangle fills little of its box (see the constructor)
+  std::vector<double> area2_;  // twice each triangle's area
+  std::vector<Vec3> normal_;   // its unit normal (x for a degenerate one)
   std::vector<Node> nodes_;
 };
 

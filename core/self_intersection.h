@@ -25,10 +25,14 @@ struct SelfIntersection {
 // The search is complete: pairs sharing a vertex are found around that vertex (the arcs they
 // project to on a sphere about it), pairs sharing nothing in a bounding-volume hierarchy of the
 // triangles; neither degrades on fans of long triangles from one vertex (a gear's caps).
-// O(n log n) for the usual meshes, on every hardware thread. One case is not solved: long
-// triangles lying diagonally across their boxes in parallel slabs (the flanks of a gear of 60 000
-// needle-thin teeth) overlap pairwise in any box hierarchy; after 32 such pair tests a triangle
-// (+ 10⁷) the search stops, and `complete` says false (a pair may have gone unseen). With a `tolerance` (file units) a
+// O(n log n) for the usual meshes, on every hardware thread. Each node of the hierarchy bounds
+// its triangles in an oriented box too (its largest triangle's normal and longest edge), so long
+// triangles lying diagonally across their boxes in parallel slabs or side by side in one plane
+// (the flanks and caps of a gear or comb of thousands of needle-thin teeth) are told apart,
+// and a pair goes to the exact test only when neither triangle lies certainly beyond the
+// other's plane. A safeguard remains: after 32 pair tests a triangle (+ 10⁷) that passed every
+// filter the search stops and `complete` says false (a pair may have gone unseen); no known
+// input reaches it. With a `tolerance` (file units) a
 // pair counts only when each triangle reaches through the other's plane by more than it:
 // crossings within the input's rounding (a vertex that lies on a face in the file, moved a hair
 // across by float32 rounding far from the origin) are contact, not intersection.

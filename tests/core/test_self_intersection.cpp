@@ -262,3 +262,163 @@ TEST(SelfIntersection, FansMatchBruteForce) {
   }
   EXPECT_GT(with, 3);  // the moved vertices made crossings in several trials
 }
+
+namespace {
+
+// A comb: a prism (thickness h along z) over an outline of a spine (y in [−1, 0]) and `teeth`
+// needle-thin teeth (width w, pitch p, length len along +y), caps triangulated as strips, turned
+// by `turn` so that the teeth lie diagonally across their boxes. The teeth's long faces are
+// parallel slabs a gap p − w apart whose boxes all overlap: the flanks of a gear of many thin
+// teeth in a general form. Tooth `bent`'s tip is moved along +x by `shift`. One closed shell;
+// `owner` gets each triangle's tooth (−1 for the spine).
+struct Comb {
+  TriangleMesh mesh;
+  std::vector<int> owner;
+};
+Comb comb(int teeth, double p, double w, double len, double h, const Mat3& turn, int bent = -1,
+          double shift = 0) {
+  std::vector<double> xs{-p};
+  for (int i = 0; i < teeth; ++i) xs.insert(xs.end(), {i * p, i * p + w});
+  xs.push_back(teeth * p);
+  const int nx = int(xs.size());
+  // 2-D points: b(j) = (xs[j], −1), t(j) = (xs[j], 0), then each tooth's tips (left, right).
+  std::vector<Vec2> pts;
+  for (int j = 0; j < nx; ++j) pts.emplace_back(xs[size_t(j)], -1);
+  for (int j = 0; j < nx; ++j) pts.emplace_back(xs[size_t(j)], 0);
+  for (int i = 0; i < teeth; ++i) {
+    const double s = i == bent ? shift : 0;
+    pts.emplace_back(i * p + s, len);
+    pts.emplace_back(i * p + w + s, len);
+  }
+  auto b = [](int j) { return j; };
+  auto t = [nx](int j) { return nx + j; };
+  auto tipL = [nx](int i) { return 2 * nx + 2 * i; };
+  auto tipR = [nx](int i) { return 2 * nx + 2 * i + 1; };
+  auto toothOf = [](int j) { return j % 2 == 1 ? (j - 1) / 2 : -1; };  // segment j..j+1 under a tooth
+  // Cap quads, counter-clockwise about +z, with their owners.
+  std::vector<std::array<int, 4>> quads;
+  std::vector<int> quad_owner;
+  for (int j = 0; j + 1 < nx; ++j) {
+    quads.push_back({b(j), b(j + 1), t(j + 1), t(j)});
+    quad_owner.push_back(-1);
+    if (const int i = toothOf(j); i >= 0) {
+      quads.push_back({t(j), t(j + 1), tipR(i), tipL(i)});
+      quad_owner.push_back(i);
+    }
+  }
+  // The outline, counter-clockwise: along the spine's bottom, up its right end, back along the
+  // top with an excursion up each tooth.
+  std::vector<std::pair<int, int>> outline;  // point, owner of the edge from it to the next
+  for (int j = 0; j + 1 < nx; ++j) outline.emplace_back(b(j), -1);
+  outline.emplace_back(b(nx - 1), -1);
+  for (int j = nx - 1; j > 0; --j) {
+    const int i = toothOf(j - 1);
+    if (i >= 0) {
+      outline.emplace_back(t(j), i);
+      outline.emplace_back(tipR(i), i);
+      outline.emplace_back(tipL(i), i);
+    } else {
+      outline.emplace_back(t(j), -1);
+    }
+  }
+  outline.emplace_back(t(0), -1);
+  Comb c;
+  const int n = int(pts.size());
+  for (int z = 0; z < 2; ++z)
+    for (const Vec2& q : pts) c.mesh.positions.push_back(turn * Vec3(q.x(), q.y(), z * h));
+  auto add = [&](int a, int bb, int cc, int owner) {
+    c.mesh.triangles.push_back({a, bb, cc});
+    c.owner.push_back(owner);
+  };
+  for (size_t k = 0; k < quads.size(); ++k) {
+    const auto& q = quads[k];
+    add(q[0], q[2], q[1], quad_owner[k]);  // bottom, facing −z
+    add(q[0], q[3], q[2], quad_owner[k]);
+    add(n + q[0], n + q[1], n + q[2], quad_owner[k]);  // top, facing +z
+    add(n + q[0], n + q[2], n + q[3], quad_owner[k]);
+  }
+  for (size_t k = 0; k < outline.size(); ++k) {
+    const int a = outline[k].first, bb = outline[(k + 1) % outline.size()].first;
+    add(a, bb, n + bb, outline[k].second);  // side quad, facing outward
+    add(a, n + bb, n + a, outline[k].second);
+  }
+  return c;
+}
+
+Mat3 diagonalTurn() { return Eigen::AngleAxisd(0.9, Vec3(1, 2, 3).normalized()).toRotationMatrix(); }
+
+}  // namespace
+
+// Needle-thin parallel slabs (the teeth of a comb turned diagonally, 5 000 teeth 0.002 wide and
+// 0.002 apart, 100 long): every tooth's box overlaps every other's, so a box hierarchy alone
+// tests pairs by the ten million. The search must still finish complete (no budget cuts it
+// short), find no crossing where there is none — also with one tooth bent to within a tenth of
+// the gap of its neighbour — and find a bent tooth that passes through its neighbour, reporting
+// a pair of those two teeth and a place between them.
+TEST(SelfIntersection, NeedleThinParallelSlabs) {
+  const int n = 5000, k = 2345;
+  const double p = 0.004, w = 0.002, len = 100, h = 5;
+  const Mat3 turn = diagonalTurn();
+  const Comb clear = comb(n, p, w, len, h, turn);
+  auto t0 = std::chrono::steady_clock::now();
+  bool complete = false;
+  EXPECT_FALSE(findSelfIntersection(clear.mesh, 0, &complete));
+  EXPECT_TRUE(complete);
+  std::printf("comb of %d needle-thin teeth, %zu triangles: %.3f s\n", n, clear.mesh.triangles.size(),
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+
+  const Comb close = comb(n, p, w, len, h, turn, k, 0.9 * (p - w));  // tip 0.0002 from the next tooth
+  complete = false;
+  EXPECT_FALSE(findSelfIntersection(close.mesh, 0, &complete));
+  EXPECT_TRUE(complete);
+
+  const double shift = p + 0.5 * w;  // the tip half inside the next tooth's tip
+  const Comb crossed = comb(n, p, w, len, h, turn, k, shift);
+  complete = false;
+  const auto hit = findSelfIntersection(crossed.mesh, 0, &complete);
+  EXPECT_TRUE(complete);
+  ASSERT_TRUE(hit);
+  std::array<int, 2> owners{crossed.owner[size_t(hit->triangle_a)], crossed.owner[size_t(hit->triangle_b)]};
+  std::sort(owners.begin(), owners.end());
+  EXPECT_EQ(owners[0], k);
+  EXPECT_EQ(owners[1], k + 1);
+  // The place, turned back into the comb's frame: within the two teeth's span.
+  const Vec3 at = turn.transpose() * hit->point;
+  const double eps = 1e-9 * len;
+  EXPECT_GE(at.x(), k * p - eps);
+  EXPECT_LE(at.x(), (k + 1) * p + w + shift + eps);
+  EXPECT_GE(at.y(), -eps);
+  EXPECT_LE(at.y(), len + eps);
+  EXPECT_GE(at.z(), -eps);
+  EXPECT_LE(at.z(), h + eps);
+  EXPECT_TRUE(findSelfIntersection(soup(crossed.mesh.positions, {crossed.mesh.triangles[size_t(hit->triangle_a)],
+                                                                  crossed.mesh.triangles[size_t(hit->triangle_b)]})));
+
+  // The same shell through prepareMesh: one body, refused with the place; the near miss passes,
+  // checked completely.
+  try {
+    prepareMesh(crossed.mesh, "comb.stl");
+    ADD_FAILURE() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("comb.stl: the surface intersects itself near ("), std::string::npos) << e.what();
+  }
+  const LoadedMesh loaded = prepareMesh(close.mesh, "close.stl");
+  EXPECT_EQ(loaded.bodies.size(), 1u);
+  EXPECT_TRUE(loaded.self_intersection_checked);
+}
+
+// A small comb against the search over all pairs: the same smallest pair, bent or not.
+TEST(SelfIntersection, ParallelSlabsMatchBruteForce) {
+  const double p = 0.004, w = 0.002;
+  for (const auto& [bent, shift] : std::vector<std::pair<int, double>>{{-1, 0.0}, {2, 0.9 * (p - w)}, {2, p + 0.5 * w}, {1, 2.3 * p}}) {
+    const Comb c = comb(6, p, w, 10, 1, diagonalTurn(), bent, shift);
+    const auto fast = findSelfIntersection(c.mesh);
+    const auto brute = bruteForce(c.mesh);
+    ASSERT_EQ(bool(fast), bool(brute)) << bent << " " << shift;
+    EXPECT_EQ(bool(fast), shift > p - w) << bent << " " << shift;
+    if (fast) {
+      EXPECT_EQ(fast->triangle_a, brute->first);
+      EXPECT_EQ(fast->triangle_b, brute->second);
+    }
+  }
+}
