@@ -1,8 +1,11 @@
 // Exact gripper/object interference (criterion 3b, PoseChecker::interferes: palm and both
 // fingers, containment included) against FCL collision queries (the three part boxes vs the
 // object's mesh in an OBBRSS tree, surface contact only), on the same random poses, single
-// thread. Corpus meshes of 1k–20k triangles and a generated closed terrain block of about one
-// million triangles. Usage: bench_interference [poses per model, default 20000].
+// thread, the two alternating in batches of poses. Corpus meshes of 1k–20k triangles and a
+// generated closed terrain block of about one million triangles.
+// Usage: bench_interference [poses per model, default 20000] [--corpus-only] [NAME...]
+// (NAME: only the corpus files whose path contains it).
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -11,6 +14,7 @@
 #include <memory>
 #include <numbers>
 #include <random>
+#include <string>
 #include <unordered_map>
 
 #include <fcl/fcl.h>
@@ -66,10 +70,17 @@ struct Row {
   int triangles;
   double build_mine, build_fcl, mine_rate, fcl_rate;
   long mine_hits, fcl_hits, inside_only;
+  double best_ratio;
 };
 
+// Poses per batch of the alternation, and how often each batch runs per check: a batch takes a
+// few milliseconds, long enough to hold a mix of poses and far above the clock's resolution,
+// short enough that one of its rounds usually runs unpreempted.
+constexpr int kBatch = 100;
+constexpr int kRounds = 3;
+
 Row run(const std::string& name, const DualModel& M, int poses) {
-  Row r{name, static_cast<int>(M.mesh.triangles.size()), 0, 0, 0, 0, 0, 0, 0};
+  Row r{name, static_cast<int>(M.mesh.triangles.size()), 0, 0, 0, 0, 0, 0, 0, 0};
   const GripperParams g = scaledGripper(defaultGripper(M.diagonal), 0.3);
   auto t0 = Clock::now();
   const PoseChecker checker(M, g);
@@ -99,11 +110,6 @@ Row run(const std::string& name, const DualModel& M, int poses) {
     p.roll = 2 * std::numbers::pi * U(rng);
     p.width = g.min_opening + U(rng) * (g.max_opening - g.min_opening);
   }
-  std::vector<char> mine(poses), fcl_hit(poses);
-  t0 = Clock::now();
-  for (int k = 0; k < poses; ++k) mine[k] = checker.interferes(ps[k]);
-  const double t_mine = std::chrono::duration<double>(Clock::now() - t0).count();
-
   // FCL: three box shapes and objects built once; per pose only sides and transforms change
   // (the fastest use of FCL for this query).
   std::array<std::shared_ptr<fcl::Boxd>, 3> shapes;
@@ -113,26 +119,51 @@ Row run(const std::string& name, const DualModel& M, int poses) {
     objs[p] = std::make_unique<fcl::CollisionObjectd>(shapes[p], fcl::Transform3d::Identity());
   }
   const fcl::CollisionRequestd req;
-  t0 = Clock::now();
-  for (int k = 0; k < poses; ++k) {
-    const Mat3 R = gripperRotation(ps[k]);
-    const auto parts = checker.partBoxes(ps[k].width);
-    bool any = false;
-    for (int p = 0; p < 3 && !any; ++p) {
+  auto fclInterferes = [&](const GraspPose& pose) {
+    const Mat3 R = gripperRotation(pose);
+    const auto parts = checker.partBoxes(pose.width);
+    for (int p = 0; p < 3; ++p) {
       shapes[p]->side = parts[p].hi - parts[p].lo;
       shapes[p]->computeLocalAABB();
       fcl::Transform3d T = fcl::Transform3d::Identity();
       T.linear() = R;
-      T.translation() = R * parts[p].center() + ps[k].center;
+      T.translation() = R * parts[p].center() + pose.center;
       objs[p]->setTransform(T);
       objs[p]->computeAABB();
       fcl::CollisionResultd res;
       fcl::collide(&mesh_obj, objs[p].get(), req, res);
-      any = res.isCollision();
+      if (res.isCollision()) return true;
     }
-    fcl_hit[k] = any;
+    return false;
+  };
+
+  // The two checks alternate on small batches of the same poses (which goes first flips every
+  // round), so both see the same machine state; each batch runs kRounds times per check and
+  // keeps its fastest time (a batch preempted on a loaded machine is then measured again). The
+  // ratio is the sum over batches of FCL's fastest times over the sum of the exact check's.
+  std::vector<char> mine(poses), fcl_hit(poses);
+  double t_mine = 0, t_fcl = 0, best_mine = 0, best_fcl = 0;
+  for (int b0 = 0, round = 0; b0 < poses; b0 += kBatch) {
+    const int b1 = std::min(poses, b0 + kBatch);
+    double best[2] = {INFINITY, INFINITY};
+    for (int rep = 0; rep < kRounds; ++rep, ++round)
+      for (int pass = 0; pass < 2; ++pass) {
+        const bool exact = (pass == 0) == (round % 2 == 0);
+        const auto s0 = Clock::now();
+        if (exact)
+          for (int k = b0; k < b1; ++k) mine[k] = checker.interferes(ps[k]);
+        else
+          for (int k = b0; k < b1; ++k) fcl_hit[k] = fclInterferes(ps[k]);
+        const double dt = std::chrono::duration<double>(Clock::now() - s0).count();
+        (exact ? t_mine : t_fcl) += dt;
+        best[exact ? 0 : 1] = std::min(best[exact ? 0 : 1], dt);
+      }
+    best_mine += best[0];
+    best_fcl += best[1];
   }
-  const double t_fcl = std::chrono::duration<double>(Clock::now() - t0).count();
+  t_mine /= kRounds;
+  t_fcl /= kRounds;
+  r.best_ratio = best_mine > 0 ? best_fcl / best_mine : 0;
   for (int k = 0; k < poses; ++k) {
     r.mine_hits += mine[k];
     r.fcl_hits += fcl_hit[k];
@@ -147,19 +178,31 @@ Row run(const std::string& name, const DualModel& M, int poses) {
 
 int main(int argc, char** argv) {
   const int poses = argc > 1 ? std::max(100, std::atoi(argv[1])) : 20000;
+  // Further arguments: --corpus-only leaves out the generated block; any other picks the corpus
+  // files whose name contains it.
+  bool terrain_block = true;
+  std::vector<std::string> picks;
+  for (int i = 2; i < argc; ++i) {
+    if (std::string(argv[i]) == "--corpus-only") terrain_block = false;
+    else picks.emplace_back(argv[i]);
+  }
   const std::filesystem::path corpus = DUALGRASP_CORPUS_DIR;
   const char* files[] = {"trimesh/idler_riser.STL", "trimesh/octagonal_pocket.stl",
                          "trimesh/featuretype.STL", "trimesh/ADIS16480.STL", "trimesh/box.STL",
                          "libigl-tutorial-data/fandisk.off", "common-3d-test-models/rocker-arm.obj"};
   std::vector<Row> rows;
   for (const char* f : files) {
+    if (!picks.empty() && std::none_of(picks.begin(), picks.end(), [&](const std::string& p) {
+          return std::string(f).find(p) != std::string::npos;
+        }))
+      continue;
     if (!std::filesystem::exists(corpus / f)) {
       std::printf("skipping %s: corpus not found at %s\n", f, corpus.c_str());
       continue;
     }
     rows.push_back(run(f, loadDualModel((corpus / f).string()), poses));
   }
-  {
+  if (terrain_block) {
     // The generated block: a hand-filled model (mesh only; the interference test needs no
     // faces), centred on its centroid like a built model.
     DualModel M;
@@ -173,12 +216,14 @@ int main(int argc, char** argv) {
     rows.push_back(run("generated terrain block", M, poses));
   }
   std::printf("%d random poses per model (3 boxes each), one thread\n", poses);
-  std::printf("%-40s %9s %9s %9s %12s %12s %7s %7s %7s %6s\n", "model", "triangles", "build_s",
-              "fcl_bld_s", "exact pose/s", "fcl pose/s", "ratio", "hits", "fcl", "inside");
+  std::printf("%-40s %9s %9s %9s %12s %12s %7s %7s %7s %7s %6s\n", "model", "triangles", "build_s",
+              "fcl_bld_s", "exact pose/s", "fcl pose/s", "ratio", "best", "hits", "fcl", "inside");
   for (const Row& r : rows)
-    std::printf("%-40s %9d %9.3f %9.3f %12.0f %12.0f %7.2f %7ld %7ld %6ld\n", r.name.c_str(),
+    std::printf("%-40s %9d %9.3f %9.3f %12.0f %12.0f %7.2f %7.2f %7ld %7ld %6ld\n", r.name.c_str(),
                 r.triangles, r.build_mine, r.build_fcl, r.mine_rate, r.fcl_rate,
-                r.mine_rate / r.fcl_rate, r.mine_hits, r.fcl_hits, r.inside_only);
+                r.mine_rate / r.fcl_rate, r.best_ratio, r.mine_hits, r.fcl_hits, r.inside_only);
+  std::printf("ratio: exact poses/s over FCL's, all rounds; best: FCL's time over the exact check's, each "
+              "summed over batches of %d poses of the fastest of %d alternating rounds\n", kBatch, kRounds);
   std::printf("hits: poses with interference (exact); fcl: FCL surface contact; inside: exact hits "
               "FCL misses (a part inside the object or the object inside a part)\n");
   return 0;

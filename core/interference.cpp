@@ -65,11 +65,14 @@ BoxQuery makeQuery(const GripperBox& local, const Mat3& R, const Vec3& c, double
 // Node AABB (centre cn, half extents en) against the oriented box: separating axes of the
 // AABB (3) and of the box (3). Conservative (never rejects an overlap).
 inline bool nodeOverlaps(const double* lo, const double* hi, const BoxQuery& q) {
+  // The AABB axes first, against the box's widened AABB: two comparisons an axis, and never a
+  // rejection the centre/extent form (below) would not make.
+  for (int k = 0; k < 3; ++k)
+    if (lo[k] > q.hi[k] || hi[k] < q.lo[k]) return false;
   Vec3 cn, en;
   for (int k = 0; k < 3; ++k) {
     cn[k] = 0.5 * (lo[k] + hi[k]);
     en[k] = 0.5 * (hi[k] - lo[k]);
-    if (std::abs(cn[k] - q.center[k]) > en[k] + q.ext[k]) return false;
   }
   const Vec3 d = cn - q.center;
   for (int j = 0; j < 3; ++j) {
