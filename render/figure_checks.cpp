@@ -64,6 +64,27 @@ std::string poseName(const PlanOverlay& po) {
   return po.overlay.caption.substr(0, po.overlay.caption.find(':'));
 }
 
+// The two panels' scenes of a check figure (Figs. 8, 9): the real scene of the pose's overlay,
+// and the dual scene of the object alone — no dual faces, no polar, none of the gripper's
+// twelve dual points (they would hide the one test the figure shows).
+struct CheckScenes {
+  DualSceneOptions dopt;
+  Scene real, dual;
+};
+CheckScenes checkScenes(const DualModel& m, const Overlay& ov) {
+  CheckScenes c;
+  c.dopt.dual_faces = false;
+  c.dopt.polar = false;
+  c.real = buildRealScene(m, ov, {});
+  c.real.title = "Real space";
+  Overlay dov = ov;
+  dov.gripper.clear();
+  dov.fail_gripper.clear();
+  c.dual = buildDualScene(m, dov, c.dopt);
+  c.dual.title = "Dual space";
+  return c;
+}
+
 Image figPalm(Inputs& in) {
   const Loaded& l = in.load("fig1-offcentre-notch.obj");
   const DualModel& m = l.model;
@@ -89,24 +110,14 @@ Image figPalm(Inputs& in) {
   Overlay ov = po.overlay;
   ov.highlight_vertices = beyond;
   ov.caption.clear();
-  DualSceneOptions dopt;
-  dopt.dual_faces = false;
-  dopt.polar = false;
-  Scene real = buildRealScene(m, ov, {});
-  real.title = "Real space";
+  auto [dopt, real, dual] = checkScenes(m, ov);
   addPlaneSquare(real, on, R.col(2), R.col(0), 0.32 * m.diagonal, kPlane, kPalm);
   dropGenericEntries(real);
   dropLegendEntry(real, "highlighted");
   dropLegendEntry(real, "grasp points");
   real.legend.push_back({alpha(kPlane, 0.6f), "palm plane"});
   real.legend.push_back({kHighlight, "vertices beyond it", LegendEntry::Shape::Dot});
-  // The dual view shows the object's dual and the palm plane alone (the gripper's twelve dual
-  // points would hide the test).
-  Overlay dov = ov;
-  dov.gripper.clear();
-  dov.fail_gripper.clear();
-  Scene dual = buildDualScene(m, dov, dopt);
-  dual.title = "Dual space";
+  // The dual view shows the object's dual and the palm plane alone.
   const Vec3 pd = shown(m, dopt, palm_dual);
   addLine(dual.xray_lines, Vec3::Zero(), pd, kPalm, 3.0f, 0);
   addPoint(dual.xray_points, pd, kPalm, 7.0f, 0);
@@ -147,18 +158,8 @@ Image figTable(Inputs& in) {
   const Offense& off = rej->verdict.offense;
   Overlay ov = po.overlay;
   ov.caption.clear();
-  DualSceneOptions dopt;
-  dopt.dual_faces = false;
-  dopt.polar = false;
-  Scene real = buildRealScene(m, ov, {});
-  real.title = "Real space";
-  // The dual view: the object's dual, the table's dual point and the failing part's corner
-  // alone (the whole gripper's dual points would hide the test).
-  Overlay dov = ov;
-  dov.gripper.clear();
-  dov.fail_gripper.clear();
-  Scene dual = buildDualScene(m, dov, dopt);
-  dual.title = "Dual space";
+  // The dual view: the object's dual, the table's dual point and the failing part's corner.
+  auto [dopt, real, dual] = checkScenes(m, ov);
   const Vec3 td = shown(m, dopt, m.table_dual);
   addLine(dual.xray_lines, Vec3::Zero(), td, kTableDual, 3.5f, 0);
   // The corner below the table and its dual plane: the triangle through the dual points of the

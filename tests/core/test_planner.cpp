@@ -9,26 +9,13 @@
 #include "core/dual_model.h"
 #include "core/error.h"
 #include "core/planner.h"
+#include "gripper_fixture.h"
 #include "mesh_factory.h"
 
 using namespace dg;
 using namespace dg::test;
 
 namespace {
-
-GripperParams wideGripper(double max_opening) {
-  GripperParams g;
-  g.name = "test";
-  g.max_opening = max_opening;
-  g.min_opening = 0;
-  g.finger_length = 30;
-  g.finger_width = 6;
-  g.finger_thickness = 3;
-  g.palm_depth = 10;
-  g.palm_width = 6;
-  g.pad_length = 6;
-  return g;
-}
 
 // Fig. 1's prism as the assets build it: outline x ∈ [−30, 30], z ∈ [−20, 20], y ∈ [−15, 15],
 // the notch from x = e2 to e1 down to z = −10; faces identified by plane.
@@ -108,7 +95,7 @@ void checkPairs(const Fig1& f, const PlanResult& r, const std::vector<Expect>& e
 TEST(PlannerClosedForm, Fig1OffCentreNotch) {
   Fig1 f = fig1(5, 25);
   ASSERT_EQ(f.id.size(), 10u);
-  PlanResult r = plan(f.m, wideGripper(50), PlannerOptions{.rolls = 8, .points_per_pair = 4, .threads = 0, .keep_rejected = false, .validity = {}});
+  PlanResult r = plan(f.m, testGripper(50), PlannerOptions{.rolls = 8, .points_per_pair = 4, .threads = 0, .keep_rejected = false, .validity = {}});
   EXPECT_EQ(r.counts.candidate_pairs, 45);
   EXPECT_EQ(r.counts.suitable_pairs, 5);
   EXPECT_EQ(r.counts.suitable_ch, 2);
@@ -140,7 +127,7 @@ TEST(PlannerClosedForm, Fig1OffCentreNotch) {
 // are the 30 × 30 walls (900), F–I the 20 × 30 floor (600).
 TEST(PlannerClosedForm, Fig1CentredNotch) {
   Fig1 f = fig1(-10, 10);
-  PlanResult r = plan(f.m, wideGripper(50), PlannerOptions{.rolls = 4, .points_per_pair = 2, .threads = 0, .keep_rejected = false, .validity = {}});
+  PlanResult r = plan(f.m, testGripper(50), PlannerOptions{.rolls = 4, .points_per_pair = 2, .threads = 0, .keep_rejected = false, .validity = {}});
   EXPECT_EQ(r.counts.suitable_pairs, 5);
   EXPECT_EQ(r.counts.suitable_ch, 2);
   EXPECT_EQ(r.counts.suitable_d, 0);
@@ -158,7 +145,7 @@ TEST(PlannerClosedForm, Fig1CentredNotch) {
 // A box resting on a face, gripper wider than the box: exactly the two horizontal pairs.
 TEST(PlannerClosedForm, BoxHasExactlyTwoSuitablePairs) {
   DualModel m = buildDualModel(asLoaded(box({-10, -5, -20}, {10, 5, 20})));
-  PlanResult r = plan(m, wideGripper(50), PlannerOptions{.rolls = 4, .points_per_pair = 2, .threads = 0, .keep_rejected = false, .validity = {}});
+  PlanResult r = plan(m, testGripper(50), PlannerOptions{.rolls = 4, .points_per_pair = 2, .threads = 0, .keep_rejected = false, .validity = {}});
   EXPECT_EQ(r.counts.candidate_pairs, 15);
   EXPECT_EQ(r.counts.suitable_pairs, 2);
   EXPECT_EQ(r.counts.rejected[Reason::rest_face], 1);
@@ -173,7 +160,7 @@ TEST(PlannerClosedForm, BoxHasExactlyTwoSuitablePairs) {
   EXPECT_NEAR(widths[0], 20, 1e-9);
   EXPECT_NEAR(widths[1], 40, 1e-9);
   // A narrower gripper loses the 40 pair to too_wide.
-  PlanResult n = plan(m, wideGripper(30), PlannerOptions{.rolls = 4, .points_per_pair = 2, .threads = 0, .keep_rejected = false, .validity = {}});
+  PlanResult n = plan(m, testGripper(30), PlannerOptions{.rolls = 4, .points_per_pair = 2, .threads = 0, .keep_rejected = false, .validity = {}});
   EXPECT_EQ(n.counts.suitable_pairs, 1);
   EXPECT_EQ(n.counts.rejected[Reason::too_wide], 1);
 }
@@ -181,9 +168,9 @@ TEST(PlannerClosedForm, BoxHasExactlyTwoSuitablePairs) {
 TEST(Planner, SameResultsForAnyThreadCount) {
   Fig1 f = fig1(5, 25);
   PlannerOptions o{.rolls = 12, .points_per_pair = 6, .threads = 1, .keep_rejected = true, .validity = {}};
-  PlanResult a = plan(f.m, wideGripper(50), o);
+  PlanResult a = plan(f.m, testGripper(50), o);
   o.threads = 5;
-  PlanResult b = plan(f.m, wideGripper(50), o);
+  PlanResult b = plan(f.m, testGripper(50), o);
   ASSERT_EQ(a.grasps.size(), b.grasps.size());
   ASSERT_EQ(a.rejected.size(), b.rejected.size());
   for (size_t k = 0; k < a.grasps.size(); ++k) {
@@ -205,7 +192,7 @@ TEST(Planner, InvariantUnderRigidMotionAndScale) {
   PlannerOptions o;
   o.rolls = 12;
   o.points_per_pair = 6;
-  PlanResult ra = plan(a, wideGripper(50), o);
+  PlanResult ra = plan(a, testGripper(50), o);
   for (int trial = 0; trial < 3; ++trial) {
     Mat3 R = randomRotation(rng);
     const double s = std::uniform_real_distribution<double>(0.1, 10)(rng);
@@ -213,7 +200,7 @@ TEST(Planner, InvariantUnderRigidMotionAndScale) {
     ModelOptions same_rest;
     same_rest.rest_face = a.rest_face;
     DualModel b = buildDualModel(asLoaded(transformed(shape, R, t, s)), same_rest);
-    GripperParams g = scaledGripper(wideGripper(50), s);
+    GripperParams g = scaledGripper(testGripper(50), s);
     PlanResult rb = plan(b, g, o);
     ASSERT_EQ(ra.pairs.size(), rb.pairs.size());
     for (size_t k = 0; k < ra.pairs.size(); ++k) {
@@ -233,9 +220,9 @@ TEST(Planner, InvariantUnderRigidMotionAndScale) {
 
 TEST(Planner, BadOptionsAreRefused) {
   Fig1 f = fig1(5, 25);
-  EXPECT_THROW(plan(f.m, wideGripper(50), PlannerOptions{.rolls = 0, .points_per_pair = 16, .threads = 0, .keep_rejected = false, .validity = {}}), Error);
-  EXPECT_THROW(plan(f.m, wideGripper(50), PlannerOptions{.rolls = 36, .points_per_pair = 0, .threads = 0, .keep_rejected = false, .validity = {}}), Error);
-  GripperParams bad = wideGripper(50);
+  EXPECT_THROW(plan(f.m, testGripper(50), PlannerOptions{.rolls = 0, .points_per_pair = 16, .threads = 0, .keep_rejected = false, .validity = {}}), Error);
+  EXPECT_THROW(plan(f.m, testGripper(50), PlannerOptions{.rolls = 36, .points_per_pair = 0, .threads = 0, .keep_rejected = false, .validity = {}}), Error);
+  GripperParams bad = testGripper(50);
   bad.min_opening = 60;
   EXPECT_THROW(plan(f.m, bad), Error);
 }
@@ -243,7 +230,7 @@ TEST(Planner, BadOptionsAreRefused) {
 TEST(Planner, CancelStopsEarly) {
   Fig1 f = fig1(5, 25);
   std::atomic<bool> cancel{true};
-  PlanResult r = plan(f.m, wideGripper(50), PlannerOptions{}, {}, &cancel);
+  PlanResult r = plan(f.m, testGripper(50), PlannerOptions{}, {}, &cancel);
   EXPECT_TRUE(r.cancelled);
   EXPECT_EQ(r.counts.poses, 0);
 }

@@ -9,24 +9,13 @@
 
 #include "core/dual_model.h"
 #include "core/suitable_pairs.h"
+#include "gripper_fixture.h"
 #include "mesh_factory.h"
 
 using namespace dg;
 using namespace dg::test;
 
 namespace {
-
-GripperParams opening(double max_opening) {
-  GripperParams g;
-  g.max_opening = max_opening;
-  g.finger_length = 30;
-  g.finger_width = 6;
-  g.finger_thickness = 3;
-  g.palm_depth = 10;
-  g.palm_width = 6;
-  g.pad_length = 6;
-  return g;
-}
 
 // Every pair tested: the sets and the rejection reasons.
 void expectSameAsEveryPair(const DualModel& m, const GripperParams& g) {
@@ -75,7 +64,7 @@ void expectSameAsEveryPair(const DualModel& m, const GripperParams& g) {
 // the resting face (§4.2).
 TEST(SuitablePairs, BoxClosedForm) {
   const DualModel m = buildDualModel(asLoaded(box(Vec3(-20, -5, -15), Vec3(20, 5, 15)), "box"));
-  const SuitablePairs fpo = suitablePairs(m, opening(100));
+  const SuitablePairs fpo = suitablePairs(m, testGripper(100));
   ASSERT_EQ(fpo.pairs.size(), 2u);
   EXPECT_EQ(fpo.ch, 2);
   EXPECT_EQ(fpo.d + fpo.s, 0);
@@ -91,18 +80,18 @@ TEST(SuitablePairs, BoxClosedForm) {
   // Equal keys: ordered by face ids.
   EXPECT_LT(std::make_pair(fpo.pairs[0].fi, fpo.pairs[0].fj), std::make_pair(fpo.pairs[1].fi, fpo.pairs[1].fj));
   EXPECT_EQ(fpo.candidate_pairs, 15);
-  expectSameAsEveryPair(m, opening(100));
-  expectSameAsEveryPair(m, opening(35));  // the x pair (40 apart) no longer fits
-  EXPECT_EQ(suitablePairs(m, opening(35)).pairs.size(), 1u);
+  expectSameAsEveryPair(m, testGripper(100));
+  expectSameAsEveryPair(m, testGripper(35));  // the x pair (40 apart) no longer fits
+  EXPECT_EQ(suitablePairs(m, testGripper(35)).pairs.size(), 1u);
 }
 
 TEST(SuitablePairs, SameAsTestingEveryPair) {
-  expectSameAsEveryPair(buildDualModel(asLoaded(prismXZ(fig1Outline(-10, 10, -10), 0, 10), "fig1")), opening(100));
-  expectSameAsEveryPair(buildDualModel(asLoaded(prismXZ(fig1Outline(5, 25, -10), 0, 10), "fig1")), opening(45));
+  expectSameAsEveryPair(buildDualModel(asLoaded(prismXZ(fig1Outline(-10, 10, -10), 0, 10), "fig1")), testGripper(100));
+  expectSameAsEveryPair(buildDualModel(asLoaded(prismXZ(fig1Outline(5, 25, -10), 0, 10), "fig1")), testGripper(45));
   std::mt19937 rng(5);
   for (int k = 0; k < 4; ++k) {
     const DualModel m = buildDualModel(asLoaded(transformed(randomConvex(rng, 60), randomRotation(rng), Vec3(3, -2, 1), 10)));
-    expectSameAsEveryPair(m, opening(15));
+    expectSameAsEveryPair(m, testGripper(15));
   }
-  expectSameAsEveryPair(loadDualModel(std::string(DUALGRASP_SOURCE_DIR) + "/assets/fig12-comb.obj"), opening(80));
+  expectSameAsEveryPair(loadDualModel(std::string(DUALGRASP_SOURCE_DIR) + "/assets/fig12-comb.obj"), testGripper(80));
 }
