@@ -6,13 +6,18 @@
 //   hover  a different face is hovered every frame: highlight recoloured in place, views redrawn
 //   pick   the cursor sweeps the real view: a one-pixel ID pass, and a redraw when the hover changes
 //   ui     only the panels change: the last views are presented under new panels
+//   origin the dualization origin's handle is dragged round a 24-pixel circle, a step a frame:
+//          the model re-dualized (§3.2, no rebuild), on a worker with its scenes for large models
 // and prints one `bench ...` line per run (median and p95 of the frame's work time, up to the
 // finished swap). Models: the bundled fig1-offcentre-notch.obj, the corpus' ADIS16480.STL
 // (robotiq-2f-85, --unit m) and rocker-arm.obj, and a generated UV sphere of ~1 M triangles
 // (binary STL in a temp dir). Then the planner runs on a generated ~200 k sphere (start-planner) while the ui,
 // orbit and pick frames are timed: the UI must stay interactive.
 //
-//   bench_viewer [--frames N] [--size WxH] [--keep]
+// The origin runs (the Fig. 1 object and a generated ~100 k-face sphere) come first;
+// `--origin` runs only them.
+//
+//   bench_viewer [--frames N] [--size WxH] [--keep] [--origin]
 #include <numbers>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -109,14 +114,15 @@ std::vector<Row> runViewer(const std::string& model_name, const std::string& arg
 int main(int argc, char** argv) {
   int frames = 60;
   std::string size = "1600x900";
-  bool keep = false;
+  bool keep = false, origin_only = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--frames" && i + 1 < argc) frames = std::max(5, std::atoi(argv[++i]));
     else if (a == "--size" && i + 1 < argc) size = argv[++i];
     else if (a == "--keep") keep = true;
+    else if (a == "--origin") origin_only = true;
     else {
-      std::fprintf(stderr, "usage: bench_viewer [--frames N] [--size WxH] [--keep]\n");
+      std::fprintf(stderr, "usage: bench_viewer [--frames N] [--size WxH] [--keep] [--origin]\n");
       return 2;
     }
   }
@@ -131,15 +137,43 @@ int main(int argc, char** argv) {
   const std::string fig1 = std::string(DUALGRASP_SOURCE_DIR) + "/assets/fig1-offcentre-notch.obj";
   const std::string adis = corpus + "/trimesh/ADIS16480.STL";
   const std::string rocker = corpus + "/common-3d-test-models/rocker-arm.obj";
+  const std::string f = std::to_string(frames);
+  std::vector<Row> rows;
+  auto add = [&](std::vector<Row> r) { rows.insert(rows.end(), r.begin(), r.end()); };
+
+  // Dragging the dualization origin: the frame's work while the handle moves, how many
+  // re-dualizations reached the screen and what each took (on the worker for the sphere). The
+  // sphere's ripple makes each of its ~100 000 triangles its own face.
+  const std::string origin_part = (dir / "sphere-100k.stl").string();
+  writeSphereStl(origin_part, 320, 160);
+  add(runViewer("fig1-offcentre-notch.obj", "",
+                "open " + fig1 + "\nwait-frames 5\nbench-frames " + f + " origin\nbench-frames " + f + " orbit\nquit\n", dir, size));
+  add(runViewer("sphere 100k faces (generated)", "",
+                "open " + origin_part + "\nwait-frames 5\nbench-frames " + f + " origin\nbench-frames " + f + " orbit\nquit\n", dir,
+                size));
+  std::printf("\n| model | faces | frames | median ms | p95 ms | max ms | origin updates shown | re-dualize ms each |\n");
+  std::printf("|---|---:|---|---:|---:|---:|---:|---:|\n");
+  for (const Row& r : rows) {
+    auto g = [&](const char* k) {
+      auto it = r.kv.find(k);
+      return it == r.kv.end() ? std::string("?") : it->second;
+    };
+    std::printf("| %s | %s | %s | %s | %s | %s | %s | %s |\n", r.model.c_str(), g("faces").c_str(), r.mode.c_str(),
+                g("median_ms").c_str(), g("p95_ms").c_str(), g("max_ms").c_str(), g("origin_updates").c_str(),
+                g("origin_ms").c_str());
+  }
+  if (origin_only) {
+    if (!keep) fs::remove_all(dir);
+    return rows.empty() ? 1 : 0;
+  }
+  rows.clear();
+
   const std::string sphere = (dir / "sphere-1M.stl").string();
   std::fprintf(stderr, "writing %s ...\n", sphere.c_str());
   writeSphereStl(sphere, 1000, 500);
 
-  const std::string f = std::to_string(frames);
   const std::string modes = "bench-frames " + f + " orbit\nbench-frames " + f + " hover\nbench-frames " + f + " pick\nbench-frames " +
                             f + " ui\n";
-  std::vector<Row> rows;
-  auto add = [&](std::vector<Row> r) { rows.insert(rows.end(), r.begin(), r.end()); };
   add(runViewer("fig1-offcentre-notch.obj", "", "open " + fig1 + "\nwait-frames 5\n" + modes +
                 "msaa 4\nbench-frames " + f + " orbit\nquit\n", dir, size));
   for (const auto& [name, path, args] : std::vector<std::array<std::string, 3>>{

@@ -181,7 +181,8 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
   }
   model.frame.centroid_in_file = centroid;
   model.frame.origin_in_file = origin;
-  model.frame.origin_shift = (origin - centroid).norm();
+  // Only a move made here counts as a shift: a chosen origin is where it was asked to be.
+  model.frame.origin_shift = options.origin_in_file ? 0.0 : (origin - centroid).norm();
 
   // ---- 5. Resting face: the stable hull facet with the lowest centroid (§3.2, +y up), or the
   // facet of the face asked for.

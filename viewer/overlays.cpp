@@ -35,17 +35,9 @@ render::Overlay poseOverlay(const DualModel& m, const PlanResult& result, const 
   return ov;
 }
 
-PairSetCounts countPairSets(const DualModel& m, const GripperParams& g, int max_faces) {
-  PairSetCounts c;
-  if (int(m.faces.size()) > max_faces) {
-    c.skipped = true;
-    return c;
-  }
+PairSetCounts countPairSets(const DualModel& m, const GripperParams& g) {
   const SuitablePairs fpo = suitablePairs(m, g);  // the planner's criterion 1 and FPO sets
-  c.ch = fpo.ch;
-  c.d = fpo.d;
-  c.s = fpo.s;
-  return c;
+  return {fpo.ch, fpo.d, fpo.s};
 }
 
 }  // namespace dg::viewer

@@ -20,11 +20,11 @@ render::Overlay poseOverlay(const DualModel& m, const PlanResult& result, const 
                             const StepState& step, const PoseReport& report, const render::PoseOverlayOptions& draw);
 
 // Counts of the suitable pairs by set (FPO_ch, FPO_d − FPO_ch, FPO_s) without running the rest of
-// the planner, for the live origin panel; pairs_checked stops early past `max_faces` faces.
+// the planner, for the live origin panel (computed when the model, its origin or the gripper
+// change, not per frame).
 struct PairSetCounts {
   long long ch = 0, d = 0, s = 0;
-  bool skipped = false;  // the model had more than max_faces faces
 };
-PairSetCounts countPairSets(const DualModel& m, const GripperParams& g, int max_faces = 400);
+PairSetCounts countPairSets(const DualModel& m, const GripperParams& g);
 
 }  // namespace dg::viewer

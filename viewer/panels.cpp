@@ -621,25 +621,34 @@ void Viewer::panelValidity() {
 void Viewer::panelOrigin() {
   if (!model_ || !ImGui::CollapsingHeader("Dualization origin")) return;
   const DualModel& m = *model_;
-  static float xyz[3];
   const Vec3 o = m.frame.origin_in_file;
-  xyz[0] = float(o.x()), xyz[1] = float(o.y()), xyz[2] = float(o.z());
-  const float speed = float(m.diagonal * 0.002);
-  if (ImGui::DragFloat3("origin (file)", xyz, speed, 0, 0, "%.4g")) {
-    ModelOptions mo = model_options_;
-    mo.origin_in_file = Vec3(xyz[0], xyz[1], xyz[2]);
+  // x, y, z in the file frame; typed values apply on Enter (each keystroke would try a new
+  // origin), while the handle in the real view drags it live.
+  ImGui::TextWrapped("The point the dual is taken about (%s 3.2); drag the ring in the real view (Shift: along one axis).",
+                     "\xc2\xa7");
+  ImGui::PushID("origin");
+  ImGui::SetNextItemWidth(std::max(120.0f, ImGui::GetContentRegionAvail().x - 110 * ui_scale_));
+  if (ImGui::InputFloat3("##xyz", origin_field_.data(), "%.4g", ImGuiInputTextFlags_EnterReturnsTrue)) {
     std::string why;
-    if (!rebuildModel(mo, &why)) error_ = "origin refused (a face plane would pass through it): " + why;
+    setDualizationOrigin(Vec3(origin_field_[0], origin_field_[1], origin_field_[2]), &why);
   }
+  if (!ImGui::IsItemActive()) origin_field_ = {float(o.x()), float(o.y()), float(o.z())};
+  ImGui::SameLine();
+  ImGui::TextUnformatted(("file, " + settings_.unit).c_str());
   if (ImGui::Button("Reset to centroid")) {
-    ModelOptions mo = model_options_;
-    mo.origin_in_file.reset();
-    rebuildModel(mo);
+    std::string why;
+    setDualizationOrigin(std::nullopt, &why);
   }
-  if (m.frame.origin_shift > 0) ImGui::TextColored(kDim, "centroid too close to a plane: moved %.3g", m.frame.origin_shift);
-  const PairSetCounts c = countPairSets(m, gripper_);
-  if (c.skipped) ImGui::TextColored(kDim, "(live pair counts off beyond 400 faces)");
-  else ImGui::Text("FPO_ch %lld  FPO_d %lld  FPO_s %lld", c.ch, c.d, c.s);
+  ImGui::PopID();
+  if (!origin_message_.empty()) {
+    ImGui::PushTextWrapPos(0);
+    ImGui::TextColored(kBad, "refused: %s", origin_message_.c_str());
+    ImGui::PopTextWrapPos();
+  }
+  // Only a move the clearance rule made itself is reported as one.
+  if (m.frame.origin_shift > 0)
+    ImGui::TextColored(kDim, "centroid too close to a face plane: moved %.3g %s", m.frame.origin_shift, settings_.unit.c_str());
+  if (const PairSetCounts* c = pairCounts()) ImGui::Text("FPO_ch %lld  FPO_d %lld  FPO_s %lld", c->ch, c->d, c->s);
   if (signs_model_ != &m) {
     plus_signs_ = 0;
     for (const Face& f : m.faces) plus_signs_ += f.sign > 0;
@@ -661,6 +670,22 @@ void Viewer::drawViewOverlays() {
     ImGui::Begin("##empty", nullptr, fl);
     ImGui::Text("No model. Type a path in the Model panel, drop a file here,\nor pick File > Bundled models. H: help");
     ImGui::End();
+  }
+  drawOriginHandle();
+  if (!origin_message_.empty()) {
+    // A refused origin: along the real view's bottom edge, where no legend is (the real view's
+    // legend sits top left, the dual view's bottom left), above the loading line.
+    const auto& r = views_[0].rect;
+    const float above = loader_.pending() ? 40 * ui_scale_ : 0;
+    ImGui::SetNextWindowPos(ImVec2(r[0] + 12, r[1] + r[3] - 12 - above), ImGuiCond_Always, ImVec2(0, 1));
+    ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(std::max(120.0f, r[2] - 24), 200));
+    ImGui::PushStyleColor(ImGuiCol_WindowBg, ImVec4(1.0f, 0.90f, 0.88f, 0.96f));
+    ImGui::Begin("##origin-refused", nullptr, fl);
+    ImGui::PushTextWrapPos(std::max(120.0f, r[2] - 40));
+    ImGui::TextColored(kBad, "origin refused: %s", origin_message_.c_str());
+    ImGui::PopTextWrapPos();
+    ImGui::End();
+    ImGui::PopStyleColor();
   }
   if (loader_.pending()) {
     // The previous model stays drawn (and usable) until the new one is in.
@@ -719,6 +744,7 @@ void Viewer::drawHelp() {
   ImGui::Begin("Keys and mouse (H closes)", &show_help_, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings);
   static const char* rows[][2] = {
       {"left drag", "orbit: turntable or arcball (both views share the rotation)"},
+      {"drag the ring at the origin", "move the dualization origin (Shift: along one axis); the dual follows"},
       {"B", "switch the rotation: turntable (up stays up) / arcball (free, with roll)"},
       {"right / middle / shift+left drag", "pan the view under the cursor"},
       {"wheel", "zoom toward the cursor (per view)"},

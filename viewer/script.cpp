@@ -34,6 +34,8 @@ const std::map<std::string, Arity>& verbs() {
       {"expect-loading", {0, 0, false}}, {"orbit", {2, 2, false}},    {"rotation-mode", {1, 1, false}},
       {"expect-rotation-mode", {1, 1, false}}, {"filter", {1, 2, false}}, {"print-step", {0, 0, false}},
       {"expect-title", {1, 1, true}}, {"tap", {1, 1, false}},
+      {"origin", {1, 3, false}},       {"drag-origin", {2, 3, false}}, {"expect-sign", {2, 2, false}},
+      {"print-origin", {0, 0, false}},
   };
   return v;
 }

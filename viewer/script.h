@@ -9,7 +9,10 @@
 //   rotation-mode turntable|arcball | expect-rotation-mode turntable|arcball |
 //   filter valid|set ch|d|s|face F|none (F a face name or id; each adds to the filter, none clears) |
 //   print-step (prints one `step pair=K fi= fj= point= roll=` line on stdout) | expect-title TEXT |
-//   tap right|left|up|down|n|[|] (a key press and release before the next frame)
+//   tap right|left|up|down|n|[|] (a key press and release before the next frame) |
+//   origin X Y Z|centroid (the dualization origin, file frame) | drag-origin DX DY [axis] (a drag
+//   of the origin's handle by DX, DY pixels; axis: as with Shift held) | expect-sign FACE +|- |
+//   print-origin (one `origin x= y= z= shift= plus= minus= ch= d= s=` line on stdout)
 // `open` waits for the file to load (frames are drawn meanwhile) and fails when it does not;
 // `open-async` goes on at once, `wait-load` waits and prints one `load NAME status= seconds=
 // frames= faces=` line on stdout

@@ -167,9 +167,9 @@ void Viewer::runCommand(const ScriptCommand& c) {
     const int n = scriptInt(c, 0);
     if (n < 1 || n > 100000) throw Error(where, "bench-frames N MODE with 1 <= N <= 100000");
     const std::string& mode = c.args[1];
-    if (mode != "orbit" && mode != "hover" && mode != "pick" && mode != "ui")
-      throw Error(where, "bench-frames: MODE is orbit, hover, pick or ui, got '" + mode + "'");
-    if ((mode == "hover" || mode == "pick") && !model_) throw Error(where, "bench-frames " + mode + " needs a model");
+    if (mode != "orbit" && mode != "hover" && mode != "pick" && mode != "ui" && mode != "origin")
+      throw Error(where, "bench-frames: MODE is orbit, hover, pick, ui or origin, got '" + mode + "'");
+    if ((mode == "hover" || mode == "pick" || mode == "origin") && !model_) throw Error(where, "bench-frames " + mode + " needs a model");
     Bench b;
     b.mode = mode;
     b.frames = n;
@@ -178,6 +178,7 @@ void Viewer::runCommand(const ScriptCommand& c) {
     b.picks_at_start = picks_;
     b.pick_ms_at_start = pick_ms_;
     b.planner_at_start = job_.running();
+    b.origin_updates_at_start = origin_updates_;
     bench_ = std::move(b);
   } else if (v == "msaa") {
     const std::string& a = c.args[0];
@@ -254,6 +255,39 @@ void Viewer::runCommand(const ScriptCommand& c) {
     needPlan();
     if (pose_dirty_) updatePose();
     if (!report_.valid) throw Error(where, "the current pose is not valid");
+  } else if (v == "origin") {
+    std::optional<Vec3> o;
+    if (c.args.size() == 3) o = Vec3(scriptNumber(c, 0), scriptNumber(c, 1), scriptNumber(c, 2));
+    else if (c.args.size() != 1 || c.args[0] != "centroid") throw Error(where, "origin X Y Z, or origin centroid");
+    std::string why;
+    if (!setDualizationOrigin(o, &why)) throw Error(where, why);
+  } else if (v == "drag-origin") {
+    // A left drag of the origin's handle, in one step, as the mouse would make it.
+    if (!model_) throw Error(where, "no model is open");
+    if (c.args.size() == 3 && c.args[2] != "axis") throw Error(where, "drag-origin DX DY [axis]");
+    const auto at = originOnScreen();
+    if (!at) throw Error(where, "the origin is not in the real view");
+    startOriginDrag((*at)[0], (*at)[1]);
+    dragOrigin((*at)[0] + scriptNumber(c, 0), (*at)[1] + scriptNumber(c, 1), c.args.size() == 3);
+    origin_drag_.reset();
+    if (!origin_message_.empty()) throw Error(where, "origin refused: " + origin_message_);
+  } else if (v == "expect-sign") {
+    if (!model_) throw Error(where, "no model is open");
+    const int f = scriptFeature(c, "face", 0, *model_);
+    if (f < 0 || f >= int(model_->faces.size())) throw Error(where, "face " + c.args[0] + " out of range");
+    if (c.args[1] != "+" && c.args[1] != "-") throw Error(where, "expect-sign FACE +|-");
+    const int want = c.args[1] == "+" ? 1 : -1, have = model_->faces[size_t(f)].sign;
+    if (have != want)
+      throw Error(where, "face " + model_->faces[size_t(f)].name + " has sign " + (have > 0 ? "+" : "-") + ", expected " + c.args[1]);
+  } else if (v == "print-origin") {
+    if (!model_) throw Error(where, "no model is open");
+    const Vec3 o = model_->frame.origin_in_file;
+    int plus = 0;
+    for (const Face& f : model_->faces) plus += f.sign > 0;
+    const PairSetCounts* n = pairCounts();
+    std::printf("origin x=%.9g y=%.9g z=%.9g shift=%.9g plus=%d minus=%d ch=%lld d=%lld s=%lld\n", o.x(), o.y(), o.z(),
+                model_->frame.origin_shift, plus, int(model_->faces.size()) - plus, n->ch, n->d, n->s);
+    std::fflush(stdout);
   } else if (v == "quit") {
     quit_ = true;
   } else {

@@ -240,6 +240,11 @@ bool Viewer::rebuildModel(const ModelOptions& mo, std::string* why) {
 
 void Viewer::setModel(std::shared_ptr<const DualModel> m) {
   model_ = std::move(m);
+  origin_base_ = model_;  // origin moves start from the model as built
+  origin_job_.cancel();
+  origin_drag_.reset();
+  origin_message_.clear();
+  pair_counts_.reset();
   face_order_ = vertex_order_ = {};  // keyed by the model's address, which a later one may reuse
   signs_model_ = nullptr;
   if (job_.running()) job_.cancel();  // its outcome is for the old model and is dropped
@@ -570,10 +575,15 @@ void Viewer::handleMouse() {
     if (drag_view_ >= 0 && drag_button_ == 0 && std::hypot(x - press_x_, y - press_y_) < 4) selected_ = view_hover_;
     drag_view_ = drag_button_ = -1;
     dragging_split_ = false;
+    origin_drag_.reset();
   } else if (drag_view_ < 0 && !dragging_split_ && !io.WantCaptureMouse) {
     press_x_ = x, press_y_ = y;
     if (near_split && left) {
       dragging_split_ = true;
+    } else if (left && model_ && viewAt(x, y) == 0 && nearOriginHandle(x, y)) {
+      drag_view_ = 0;
+      drag_button_ = 2;  // the dualization origin's handle (Shift: along one axis)
+      startOriginDrag(x, y);
     } else {
       drag_view_ = viewAt(x, y);
       drag_button_ = left && !shift ? 0 : 1;
@@ -583,6 +593,8 @@ void Viewer::handleMouse() {
     int ww, wh;
     glfwGetWindowSize(window_, &ww, &wh);
     settings_.split = std::clamp(float((x - panel_w_) / std::max(1.0f, float(ww) - panel_w_)), 0.1f, 0.9f);
+  } else if (drag_view_ >= 0 && drag_button_ == 2) {
+    dragOrigin(x, y, shift);  // also when only Shift changed
   } else if (drag_view_ >= 0 && (dx != 0 || dy != 0)) {
     if (drag_button_ == 0) {  // orbit (turntable or arcball), shared by both views
       orbitDrag(drag_view_, x - dx, y - dy, x, y);
@@ -596,7 +608,7 @@ void Viewer::handleMouse() {
     }
   }
   if (near_split || dragging_split_) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
-  if (bench_ && bench_->mode == "orbit") return;  // stands for a drag: no picking meanwhile
+  if (bench_ && (bench_->mode == "orbit" || bench_->mode == "origin")) return;  // stand for a drag: no picking meanwhile
 
   // Hover: the id under the cursor, looked up again only when the cursor, the camera or the
   // scenes changed. While a button is down (orbit, pan) the hover is kept, not picked.
@@ -854,6 +866,17 @@ void Viewer::benchStep() {
     const auto& r = views_[0].rect;
     const double t = double(k) / double(std::max(1, b.frames + b.warmup - 1));
     bench_cursor_ = std::array<double, 2>{r[0] + r[2] * (0.1 + 0.8 * t), r[1] + 0.5 * r[3]};
+  } else if (b.mode == "origin" && model_) {
+    // The origin's handle dragged round a circle of 24 pixels, one step a frame: a drag of the
+    // dualization origin in the screen plane (re-dualized on the worker for large models).
+    if (!origin_drag_) {
+      const auto at = originOnScreen();
+      const auto& r = views_[0].rect;
+      if (at) startOriginDrag((*at)[0], (*at)[1]);
+      else startOriginDrag(r[0] + 0.5 * r[2], r[1] + 0.5 * r[3]);
+    }
+    const double a = 2 * std::numbers::pi * k / 40.0;
+    dragOrigin(origin_drag_->press[0] + 24 * std::cos(a), origin_drag_->press[1] + 24 * std::sin(a), false);
   } else if (b.mode == "hover" && model_) {
     // A different face each frame: restores the last one and lights the next.
     const int n = std::max(1, std::min(int(model_->faces.size()), 64));
@@ -872,15 +895,18 @@ void Viewer::benchFinish() {
   };
   const double median = ms.empty() ? 0 : ms.size() % 2 ? ms[ms.size() / 2] : 0.5 * (ms[ms.size() / 2 - 1] + ms[ms.size() / 2]);
   const char* planner = b.planner_at_start ? (b.planner_stopped ? "finished-during" : "running") : "idle";
+  const long long origin_updates = origin_updates_ - b.origin_updates_at_start;
   std::printf("bench %s frames=%zu median_ms=%.2f p95_ms=%.2f max_ms=%.2f view_renders=%lld picks=%lld pick_ms=%.2f samples=%d "
-              "size=%dx%d planner=%s faces=%zu triangles=%zu\n",
+              "size=%dx%d planner=%s faces=%zu triangles=%zu origin_updates=%lld origin_ms=%.2f\n",
               b.mode.c_str(), ms.size(), median, pct(0.95), ms.empty() ? 0.0 : ms.back(), renders_ - b.renders_at_start,
               picks_ - b.picks_at_start,
               picks_ > b.picks_at_start ? (pick_ms_ - b.pick_ms_at_start) / double(picks_ - b.picks_at_start) : 0.0,
               samples_, fb_w_, fb_h_, planner, model_ ? model_->faces.size() : size_t(0),
-              model_ ? model_->mesh.triangles.size() : size_t(0));
+              model_ ? model_->mesh.triangles.size() : size_t(0), origin_updates,
+              origin_updates > 0 ? b.origin_ms / double(origin_updates) : 0.0);
   std::fflush(stdout);
   if (b.mode == "hover") forced_hover_.reset();
+  if (b.mode == "origin") origin_drag_.reset();
   bench_cursor_.reset();
   bench_.reset();
 }
@@ -894,7 +920,7 @@ int Viewer::run() {
     const bool animating = !script_.empty() || bench_ || playing_ || !screenshot_path_.empty() || scenes_dirty_ ||
                            pose_dirty_ || view_dirty_ || drag_view_ >= 0 || dragging_split_ || wake_frames_ > 0;
     // While the planner runs or a file loads the panels are redrawn ~30 times a second.
-    const bool busy = job_.running() || loader_.pending();
+    const bool busy = job_.running() || loader_.pending() || origin_job_.busy();
     if (animating) glfwPollEvents();
     else glfwWaitEventsTimeout(pick_pending_ ? kPickRest / 2 : busy ? 1.0 / 30 : 0.5);
     if (events_ != events_seen_) {
@@ -903,6 +929,7 @@ int Viewer::run() {
     }
     pollPlanner();
     pollLoad();
+    pollOrigin();
     if (!script_.empty() && !bench_) scriptStep();
     if (quit_) break;
     const auto now = clock::now();

@@ -5,6 +5,7 @@
 // dual point, each vertex to its dual face and each edge to its dual edge. Files are opened on
 // a background thread (ModelLoader); the previous model stays drawn until the new one is in.
 #include <array>
+#include <cmath>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -15,6 +16,7 @@
 #include "viewer/planner_job.h"
 #include "viewer/script.h"
 #include "viewer/linking.h"
+#include "viewer/origin_job.h"
 #include "viewer/overlays.h"
 #include "viewer/settings.h"
 #include "viewer/stepping.h"
@@ -74,6 +76,14 @@ public:
   // next frame, as a tap shorter than a frame arrives (script `tap`); false for another name.
   bool tapKey(const std::string& name);
 
+  // Moves the dualization origin to `origin_in_file` (file frame, file units; nullopt: the
+  // volume centroid, moved off a face plane when one passes through it) without rebuilding the
+  // model: faces, loops, edges and the hull stay, offsets, dual points and signs follow (§3.2,
+  // core/dualization_origin.h); the plan is dropped (its FPO sets used the old signs). False,
+  // with the reason in `why` (in the mesh unit), when a face plane passes within the clearance;
+  // the previous origin then stays.
+  bool setDualizationOrigin(std::optional<Vec3> origin_in_file, std::string* why);
+
 private:
   // ---- model, gripper, planner (viewer.cpp)
   // Starts loading `path` in the background (superseding a pending load); pollLoad swaps the
@@ -83,6 +93,18 @@ private:
   void cancelLoad();
   bool rebuildModel(const ModelOptions& mo, std::string* why = nullptr);
   void setModel(std::shared_ptr<const DualModel> m);
+  // ---- the dualization origin (origin.cpp)
+  // Like setDualizationOrigin, but on the worker for large models (a drag: the latest wins).
+  void requestOrigin(std::optional<Vec3> origin_in_file);
+  void pollOrigin();                    // swaps in the worker's latest outcome
+  void applyOrigin(OriginOutcome out);  // the swap (or the refusal's line)
+  const PairSetCounts* pairCounts();    // FPO counts of the shown model, computed once per change
+  std::optional<std::array<double, 2>> originOnScreen() const;  // window coordinates, in the real view
+  bool nearOriginHandle(double x, double y) const;
+  void startOriginDrag(double x, double y);
+  Vec3 originDragTarget(double x, double y, bool axis) const;  // file frame
+  void dragOrigin(double x, double y, bool axis);
+  void drawOriginHandle();
   void resolveGripperChoice();
   void startPlanner();
   void pollPlanner();
@@ -177,6 +199,28 @@ private:
   bool pose_dirty_ = true;
   bool playing_ = false;
   double play_clock_ = 0;
+
+  // The dualization origin: every move starts from the model as built (so rounding does not
+  // add up over a drag); small models are re-dualized on the UI thread, larger ones on the worker.
+  static constexpr size_t kOriginSyncFaces = 5000;
+  static constexpr float kHandleRadius = 9;  // the handle's ring, window pixels at scale 1
+  std::shared_ptr<const DualModel> origin_base_;
+  OriginJob origin_job_;
+  long long origin_serial_ = 0, origin_applied_serial_ = 0, origin_updates_ = 0;
+  double origin_last_ms_ = 0;           // the last re-dualization (with scenes when on the worker)
+  std::string origin_message_;          // the last refusal, in the mesh unit
+  std::optional<PairSetCounts> pair_counts_;
+  const DualModel* pair_counts_model_ = nullptr;
+  std::vector<double> pair_counts_gripper_;
+  struct OriginDrag {
+    std::array<double, 2> press{};      // window coordinates
+    Vec3 start_file = Vec3::Zero();     // the origin at the press
+    Vec3 right = Vec3::UnitX(), up = Vec3::UnitY();  // the screen's axes in the file frame
+    double per_px = 0;                  // file units per pixel at the origin's depth
+    Vec3 last = Vec3::Constant(std::nan(""));
+  };
+  std::optional<OriginDrag> origin_drag_;
+  std::array<float, 3> origin_field_{};  // the panel's x, y, z while typed (Enter commits)
 
   // Linking.
   Link view_hover_, table_hover_, selected_;
@@ -289,12 +333,14 @@ private:
 
   // `bench-frames N MODE`: N frames, each forcing one kind of change, timed to the swap.
   struct Bench {
-    std::string mode;  // orbit, hover, pick, ui
+    std::string mode;  // orbit, hover, pick, ui, origin (the origin's handle dragged in a circle)
     int frames = 0, warmup = 3, done = 0, line = 0;
     std::vector<double> ms;
     long long renders_at_start = 0, picks_at_start = 0;
     double pick_ms_at_start = 0;
     bool planner_at_start = false, planner_stopped = false;
+    long long origin_updates_at_start = 0;  // `origin`: re-dualizations swapped in (or refused)
+    double origin_ms = 0;                   // their work, summed
   };
   std::optional<Bench> bench_;
   std::optional<std::array<double, 2>> bench_cursor_;  // `pick`: the cursor, window coordinates

@@ -249,7 +249,6 @@ TEST_F(ViewerPlan, OverlayShowsThePoseAndItsFailures) {
 
 TEST_F(ViewerPlan, PairSetCountsMatchThePlanner) {
   const PairSetCounts c = countPairSets(*model_, gripper_);
-  EXPECT_FALSE(c.skipped);
   EXPECT_EQ(c.ch, result_->counts.suitable_ch);
   EXPECT_EQ(c.d, result_->counts.suitable_d);
   EXPECT_EQ(c.s, result_->counts.suitable_s);

@@ -1,0 +1,73 @@
+// The origin worker (viewer/origin_job.h): the latest request wins — a burst of requests ends
+// with the outcome of the last one, equal (up to rounding) to the same work done from a copy of
+// the base, though the worker moves its own models on in place — and a refused origin
+// comes back as its line, with the unit, and no model.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+
+#include "core/dualization_origin.h"
+#include "viewer/origin_job.h"
+
+namespace dg::viewer {
+namespace {
+
+const std::string kAssets = std::string(DUALGRASP_SOURCE_DIR) + "/assets/";
+
+std::optional<OriginOutcome> waitFor(OriginJob& job, long long serial) {
+  for (int i = 0; i < 4000; ++i) {
+    if (std::optional<OriginOutcome> out = job.take(); out && out->request.serial == serial) return out;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return std::nullopt;
+}
+
+TEST(ViewerOriginJob, LatestRequestWinsAndMatchesTheWorkInPlace) {
+  auto base = std::make_shared<const DualModel>(loadDualModel(kAssets + "fig12-comb.obj"));
+  const GripperParams g = defaultGripper(base->diagonal);
+  OriginJob job;
+  OriginRequest r{base, std::nullopt, "mm", g, DisplayToggles{}, 0};
+  const int n = 40;
+  for (int k = 1; k <= n; ++k) {
+    r.serial = k;
+    r.origin_in_file = base->frame.centroid_in_file + Vec3(0.002 * k, 0.001 * k, 0) * base->diagonal;
+    job.submit(r);
+  }
+  const std::optional<OriginOutcome> last = waitFor(job, n);
+  ASSERT_TRUE(last);
+  EXPECT_FALSE(job.busy());
+  ASSERT_TRUE(last->model) << last->error;
+  ASSERT_TRUE(last->scenes);
+  EXPECT_LT((last->model->frame.origin_in_file - *r.origin_in_file).norm(), 1e-12 * base->diagonal);
+  const OriginOutcome here = computeOrigin(r);
+  ASSERT_TRUE(here.model);
+  for (size_t f = 0; f < base->faces.size(); ++f) {
+    EXPECT_EQ(last->model->faces[f].sign, here.model->faces[f].sign);
+    // The worker may have moved one of its own models on (rounding of a few ulps per move).
+    const Vec3 d = here.model->faces[f].dual;
+    EXPECT_LT((last->model->faces[f].dual - d).norm(), 1e-10 * d.norm());
+  }
+  EXPECT_EQ(last->counts.ch, here.counts.ch);
+  EXPECT_EQ(last->counts.d, here.counts.d);
+  EXPECT_EQ(last->counts.s, here.counts.s);
+  // Nothing older lands after it.
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  EXPECT_FALSE(job.take());
+}
+
+TEST(ViewerOriginJob, RefusalComesBackWithItsUnit) {
+  auto base = std::make_shared<const DualModel>(loadDualModel(kAssets + "cube.obj"));
+  const Face& f = base->faces[0];
+  const Vec3 on_plane = base->frame.toFile(f.offset * f.normal);  // the origin's foot on face A's plane
+  OriginJob job;
+  job.submit({base, on_plane, "cm", defaultGripper(base->diagonal), std::nullopt, 7});
+  const std::optional<OriginOutcome> out = waitFor(job, 7);
+  ASSERT_TRUE(out);
+  EXPECT_FALSE(out->model);
+  EXPECT_NE(out->error.find("face " + f.name + "'s plane"), std::string::npos) << out->error;
+  EXPECT_NE(out->error.find(" cm"), std::string::npos) << out->error;
+}
+
+}  // namespace
+}  // namespace dg::viewer

@@ -1,0 +1,80 @@
+#pragma once
+// Moving the dualization origin off the UI thread (§3.2, core/dualization_origin.h): one worker
+// thread re-dualizes a copy of the model for the requested origin, counts the suitable pairs by
+// FPO set and, when asked, builds the real and dual scenes, so that the UI thread only swaps
+// the model in and uploads. While it works, newer requests replace the waiting one: the latest
+// request wins and the ones in between are never computed (a drag sends one per frame).
+#include <array>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <stop_token>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "core/dual_model.h"
+#include "core/gripper.h"
+#include "render/model_scene.h"
+#include "viewer/overlays.h"
+#include "viewer/settings.h"
+
+namespace dg::viewer {
+
+// What the origin panel shows and the swap needs, for one origin.
+struct OriginRequest {
+  std::shared_ptr<const DualModel> base;  // the model as built; every move starts from it
+  std::optional<Vec3> origin_in_file;     // nullopt: the volume centroid (moved off a plane)
+  std::string unit;                       // for the refusal's line
+  GripperParams gripper;                  // for the FPO counts
+  std::optional<DisplayToggles> scenes;   // build the scenes for these toggles
+  long long serial = 0;                   // the caller's count, to tell outcomes apart
+};
+struct OriginOutcome {
+  OriginRequest request;
+  std::shared_ptr<const DualModel> model;  // null when the origin was refused
+  PairSetCounts counts;
+  std::shared_ptr<std::array<render::Scene, 2>> scenes;  // real, dual (when requested)
+  std::string error;                       // the refusal (dg::Error text)
+  double ms = 0;                           // the work, wall clock
+};
+
+// The work itself, on whichever thread calls it: a copy of the base (or `reuse`, a model made
+// from the same base that no one else holds, moved on in place: rounding then adds up by about
+// one ulp of the offsets per move), moveDualizationOrigin, the scenes when requested, and
+// suitablePairs.
+OriginOutcome computeOrigin(const OriginRequest& request, std::shared_ptr<DualModel> reuse = nullptr);
+
+class OriginJob {
+public:
+  // `nice`: the worker runs at this nice value (Linux: per thread); 0 by default, since a drag
+  // waits for it (the UI thread only polls, so it does not compete for long).
+  explicit OriginJob(int nice = 0);
+  ~OriginJob();  // stops and joins the worker
+  OriginJob(const OriginJob&) = delete;
+  OriginJob& operator=(const OriginJob&) = delete;
+
+  void submit(OriginRequest request);  // replaces a request not yet started
+  void cancel();                       // drops the waiting request and any finished outcome
+  // The newest finished outcome not taken yet (an older one is dropped when a newer lands).
+  std::optional<OriginOutcome> take();
+  bool busy() const;                   // a request waits or is being computed
+
+private:
+  void loop(std::stop_token stop);
+  mutable std::mutex mutex_;
+  std::condition_variable_any wake_;
+  std::optional<OriginRequest> waiting_;
+  std::optional<OriginOutcome> done_;
+  bool working_ = false;
+  struct Pooled {
+    std::shared_ptr<const DualModel> base;
+    std::shared_ptr<DualModel> model;
+  };
+  std::vector<Pooled> pool_;  // the worker's own models (only the worker thread touches it)
+  int nice_;
+  std::jthread thread_;  // last: it starts after the members it reads exist
+};
+
+}  // namespace dg::viewer
