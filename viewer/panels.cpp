@@ -10,6 +10,7 @@
 #include <numeric>
 
 #include "viewer/viewer.h"
+#include "viewer/glossary.h"
 #include "viewer/numbers.h"
 #include "core/error.h"
 #include "core/feature_names.h"
@@ -201,7 +202,14 @@ void Viewer::panelTables() {
     if (ImGui::BeginTable("faces", 5, fl, ImVec2(0, 180 * ui_scale_))) {
       for (const char* c : cols) ImGui::TableSetupColumn(c);
       ImGui::TableSetupScrollFreeze(0, 1);
-      ImGui::TableHeadersRow();
+      ImGui::TableNextRow(ImGuiTableRowFlags_Headers);
+      for (int k = 0; k < 5; ++k) {
+        ImGui::TableSetColumnIndex(k);
+        ImGui::TableHeader(cols[k]);
+        if (k == 1) glossaryHover({"dual point"});
+        if (k == 2) glossaryHover({"sign"});
+        if (k == 4) glossaryHover({"hull"});
+      }
       int col = -1;
       bool asc = true;
       if (ImGuiTableSortSpecs* ss = ImGui::TableGetSortSpecs(); ss && ss->SpecsCount > 0)
@@ -300,6 +308,8 @@ void Viewer::panelDisplay() {
     bool* b = findToggle(settings_.display, n);
     if (k++ % 3) ImGui::SameLine(float(k % 3 == 2 ? 1 : 2) * panel_w_ / 3.2f + (k % 3 == 0 ? panel_w_ / 3.2f : 0) * 0);
     if (ImGui::Checkbox(n.c_str(), b)) scenes_dirty_ = true, radius_valid_ = false;
+    if (n == "gripper-models") glossaryHover({"G_o", "G_i"});
+    if (n == "hull" || n == "polar") glossaryHover({"hull"});
   }
   int mode = int(settings_.rotation_mode);
   ImGui::TextUnformatted("rotation (B)");
@@ -434,6 +444,7 @@ void Viewer::panelPlanner() {
   ImGui::Text("%s in %.2f s", plan_->cancelled ? "cancelled" : "done", plan_seconds_);
   ImGui::Text("FC %lld -> FPO %lld (ch %lld, d %lld, s %lld)", c.candidate_pairs, c.suitable_pairs, c.suitable_ch, c.suitable_d,
               c.suitable_s);
+  glossaryHover({"FC", "FPO", "FPO_ch", "FPO_d", "FPO_s"});
   ImGui::Text("overlap %lld -> points %lld -> poses %lld -> valid %lld", c.pairs_with_overlap, c.points, c.poses, c.valid);
   long long most = 1;
   for (const auto& [r, n] : c.rejected) most = std::max(most, n);
@@ -462,9 +473,18 @@ void Viewer::panelPairs() {
   const ImGuiTableFlags fl = ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersOuter |
                              ImGuiTableFlags_Resizable | ImGuiTableFlags_SizingStretchProp;
   if (ImGui::BeginTable("pairs", 7, fl, ImVec2(0, 160 * ui_scale_))) {
-    for (const char* c : {"#", "pair", "set", "width", "rank", "overlap", "valid"}) ImGui::TableSetupColumn(c);
+    const char* cols[] = {"#", "pair", "set", "width", "rank", "overlap", "valid"};
+    for (const char* c : cols) ImGui::TableSetupColumn(c);
     ImGui::TableSetupScrollFreeze(0, 1);
-    ImGui::TableHeadersRow();
+    // The headers one by one, so the thesis's terms among them explain themselves on hover.
+    ImGui::TableNextRow(ImGuiTableRowFlags_Headers);
+    for (int k = 0; k < 7; ++k) {
+      ImGui::TableSetColumnIndex(k);
+      ImGui::TableHeader(cols[k]);
+      if (k == 2) glossaryHover({"FPO_ch", "FPO_d", "FPO_s"});
+      if (k == 4) glossaryHover({"rank"});
+      if (k == 5) glossaryHover({"overlap polygon"});
+    }
     // The rows the step panel's filter admits, so the table and the step controls agree.
     const std::vector<int> rows = admittedPairs(*plan_, pair_filter_);
     ImGuiListClipper clip;
@@ -542,6 +562,7 @@ void Viewer::panelPairFilter() {
     f.set = set == 0 ? std::nullopt : std::optional<PairSet>(PairSet(set - 1));
     changed = true;
   }
+  glossaryHover({"FPO_ch", "FPO_d", "FPO_s"});
   ImGui::SameLine();
   ImGui::SetNextItemWidth(panel_w_ * 0.16f);
   if (ImGui::InputTextWithHint("face##filter", "any", filter_face_text_, sizeof filter_face_text_,
@@ -611,6 +632,7 @@ void Viewer::panelValidity() {
   for (int k = 0; k < 4; ++k) {
     const CriterionResult& c = report_.criteria[size_t(k)];
     ImGui::TextColored(c.passed ? kGood : kBad, "%s %s", c.passed ? "pass" : "FAIL", names[k]);
+    glossaryHover(criterionWords(k).terms);
     ImGui::Indent();
     ImGui::TextWrapped("%s", c.text.c_str());
     ImGui::Unindent();
@@ -649,12 +671,14 @@ void Viewer::panelOrigin() {
   if (m.frame.origin_shift > 0)
     ImGui::TextColored(kDim, "centroid too close to a face plane: moved %.3g %s", m.frame.origin_shift, settings_.unit.c_str());
   if (const PairSetCounts* c = pairCounts()) ImGui::Text("FPO_ch %lld  FPO_d %lld  FPO_s %lld", c->ch, c->d, c->s);
+  glossaryHover({"FPO_ch", "FPO_d", "FPO_s"});
   if (signs_model_ != &m) {
     plus_signs_ = 0;
     for (const Face& f : m.faces) plus_signs_ += f.sign > 0;
     signs_model_ = &m;
   }
   ImGui::Text("signs: %d +, %zu -", plus_signs_, m.faces.size() - size_t(plus_signs_));
+  glossaryHover({"sign", "dualization origin"});
 }
 
 void Viewer::drawViewOverlays() {
@@ -672,6 +696,7 @@ void Viewer::drawViewOverlays() {
     ImGui::End();
   }
   drawOriginHandle();
+  drawVerdictCard();
   if (!origin_message_.empty()) {
     // A refused origin: along the real view's bottom edge, where no legend is (the real view's
     // legend sits top left, the dual view's bottom left), above the loading line.
@@ -712,7 +737,7 @@ void Viewer::drawViewOverlays() {
     ImGui::End();
     ImGui::PopStyleColor();
   }
-  if (!message_.empty() || planMatchesModel()) {
+  if ((!message_.empty() || planMatchesModel()) && !verdictShown()) {  // else the card's header line says it
     const auto& r = views_[1].rect;
     ImGui::SetNextWindowPos(ImVec2(r[0] + r[2] - 8, r[1] + r[3] - 8), ImGuiCond_Always, ImVec2(1, 1));
     ImGui::SetNextWindowBgAlpha(0.0f);

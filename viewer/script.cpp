@@ -35,7 +35,7 @@ const std::map<std::string, Arity>& verbs() {
       {"expect-rotation-mode", {1, 1, false}}, {"filter", {1, 2, false}}, {"print-step", {0, 0, false}},
       {"expect-title", {1, 1, true}}, {"tap", {1, 1, false}},
       {"origin", {1, 3, false}},       {"drag-origin", {2, 3, false}}, {"expect-sign", {2, 2, false}},
-      {"print-origin", {0, 0, false}},
+      {"print-origin", {0, 0, false}}, {"print-layout", {0, 0, false}},
   };
   return v;
 }

@@ -12,7 +12,9 @@
 //   tap right|left|up|down|n|[|] (a key press and release before the next frame) |
 //   origin X Y Z|centroid (the dualization origin, file frame) | drag-origin DX DY [axis] (a drag
 //   of the origin's handle by DX, DY pixels; axis: as with Shift held) | expect-sign FACE +|- |
-//   print-origin (one `origin x= y= z= shift= plus= minus= ch= d= s=` line on stdout)
+//   print-origin (one `origin x= y= z= shift= plus= minus= ch= d= s=` line on stdout) |
+//   print-layout (`layout window W H`, `layout card X Y W H` and one `layout legend V X0 Y0 X1 Y1`
+//   per view whose legend panel shows; window coordinates)
 // `open` waits for the file to load (frames are drawn meanwhile) and fails when it does not;
 // `open-async` goes on at once, `wait-load` waits and prints one `load NAME status= seconds=
 // frames= faces=` line on stdout

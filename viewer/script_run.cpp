@@ -288,6 +288,17 @@ void Viewer::runCommand(const ScriptCommand& c) {
     std::printf("origin x=%.9g y=%.9g z=%.9g shift=%.9g plus=%d minus=%d ch=%lld d=%lld s=%lld\n", o.x(), o.y(), o.z(),
                 model_->frame.origin_shift, plus, int(model_->faces.size()) - plus, n->ch, n->d, n->s);
     std::fflush(stdout);
+  } else if (v == "print-layout") {
+    std::printf("layout window %d %d\n", settings_.width, settings_.height);  // the window's size as of this frame
+    if (verdictShown())
+      std::printf("layout card %.1f %.1f %.1f %.1f\n", card_rect_[0], card_rect_[1], card_rect_[2], card_rect_[3]);
+    for (size_t k = 0; k < frame_.panels.size(); ++k) {
+      const render::ViewPanel& p = frame_.panels[k];
+      if (!p.shown) continue;
+      const double s = fb_scale_;  // the panel's box is in the frame's pixels
+      std::printf("layout legend %zu %.1f %.1f %.1f %.1f\n", k, p.box.x0 / s, p.box.y0 / s, p.box.x1 / s, p.box.y1 / s);
+    }
+    std::fflush(stdout);
   } else if (v == "quit") {
     quit_ = true;
   } else {

@@ -519,7 +519,10 @@ void Viewer::orbitDrag(int v, double x0, double y0, double x1, double y1) {
 void Viewer::layout(int ww, int wh) {
   panel_w_ = std::clamp(settings_.panel_width * ui_scale_, 200.0f, std::max(200.0f, 0.45f * float(ww)));
   const float x0 = panel_w_, w = std::max(float(ww) - x0, 2.0f);
-  const float top = menu_h_, h = std::max(float(wh) - top, 2.0f);
+  // The verdict card docks under the views while there is a current pose (its height is the
+  // one its rows took last frame).
+  const float dock = verdictShown() ? card_h_ : 0.0f;
+  const float top = menu_h_, h = std::max(float(wh) - top - dock, 2.0f);
   split_x_ = x0 + std::clamp(settings_.split, 0.1f, 0.9f) * w;
   views_[0].rect = {x0, top, std::max(split_x_ - x0 - 2, 1.0f), h};
   views_[1].rect = {split_x_ + 2, top, std::max(x0 + w - split_x_ - 2, 1.0f), h};
@@ -812,8 +815,12 @@ void Viewer::renderFrame() {
     frame_.ids = std::move(f.ids);
     frame_.color = std::move(f.color);
     frame_.views.clear();
+    frame_.panels.clear();
     for (size_t i = 0; i < draws.size(); ++i)
-      if (draws[i].scene == &views_[0].scene || draws[i].scene == &views_[1].scene) frame_.views.push_back(f.views[i]);
+      if (draws[i].scene == &views_[0].scene || draws[i].scene == &views_[1].scene) {
+        frame_.views.push_back(f.views[i]);
+        if (i < f.panels.size()) frame_.panels.push_back(f.panels[i]);
+      }
     view_dirty_ = false;
     ui_in_resolved_ = capture;
     ids_key_.clear();

@@ -151,6 +151,10 @@ private:
   void drawRollDiagram();
   void drawHelp();
   void drawViewOverlays();
+  // The verdict card (verdict_card.cpp): a dock under both views for the current pose, each
+  // criterion passed or failed in plain words beside its thesis terms (glossary tooltips).
+  bool verdictShown() const;
+  void drawVerdictCard();
   // ---- script (script_run.cpp)
   void scriptStep();
   void runCommand(const ScriptCommand& c);
@@ -221,6 +225,9 @@ private:
   };
   std::optional<OriginDrag> origin_drag_;
   std::array<float, 3> origin_field_{};  // the panel's x, y, z while typed (Enter commits)
+
+  float card_h_ = 0;                    // the verdict card's height (window coordinates)
+  std::array<float, 4> card_rect_{};    // x, y, w, h as drawn last frame
 
   // Linking.
   Link view_hover_, table_hover_, selected_;
