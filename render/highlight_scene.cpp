@@ -13,14 +13,27 @@ bool has(const std::vector<int>& v, int x) { return std::find(v.begin(), v.end()
 
 float dualPointRadius(int nf) { return nf > 2000 ? 2.0f : nf > 300 ? 3.0f : 4.6f; }
 
+// X-ray: each highlighted feature of the real view is also drawn thin over everything, so one
+// hidden behind nearer geometry (the notch wall E of Fig. 1) still shows where it is; where it
+// is in sight the depth-tested drawing covers the thin one.
 void addHighlightEdge(Scene& real, const DualModel& m, int e) {
   const Edge& edge = m.edges[size_t(e)];
-  addLine(real.lines, m.vertices.at(size_t(edge.vertices[0])).position, m.vertices.at(size_t(edge.vertices[1])).position,
-          palette::kHighlight, 4.0f, makeId(IdKind::Edge, std::uint32_t(e)));
+  const Vec3 &a = m.vertices.at(size_t(edge.vertices[0])).position, &b = m.vertices.at(size_t(edge.vertices[1])).position;
+  addLine(real.lines, a, b, palette::kHighlight, 4.0f, makeId(IdKind::Edge, std::uint32_t(e)));
+  addLine(real.xray_lines, a, b, palette::kHighlight, 2.0f, makeId(IdKind::Edge, std::uint32_t(e)));
 }
 
 void addHighlightVertex(Scene& real, const DualModel& m, int v) {
   addPoint(real.points, m.vertices[size_t(v)].position, palette::kHighlight, 5.5f, makeId(IdKind::Vertex, std::uint32_t(v)));
+  addPoint(real.xray_points, m.vertices[size_t(v)].position, palette::kHighlight, 3.5f, makeId(IdKind::Vertex, std::uint32_t(v)));
+}
+
+void addHighlightFaceOutline(Scene& real, const DualModel& m, int f) {
+  const std::uint32_t id = makeId(IdKind::Face, std::uint32_t(f));
+  for (const auto& loop : m.faces[size_t(f)].loops)
+    for (size_t k = 0; k < loop.size(); ++k)
+      addLine(real.xray_lines, m.vertices.at(size_t(loop[k])).position, m.vertices.at(size_t(loop[(k + 1) % loop.size()])).position,
+              palette::kHighlight, 2.0f, id);
 }
 
 void addHighlightDualPoint(Scene& dual, const Vec3& shown, float radius, int f) {
@@ -51,6 +64,7 @@ HighlightScenes buildHighlightScenes(const DualModel& m, const Overlay& base, co
   for (int f : faces) {
     if (f < 0 || f >= nf) continue;
     h.any = true;
+    addHighlightFaceOutline(h.real, m, f);
     addHighlightDualPoint(h.dual, show(m.faces[size_t(f)].dual), pr + (has(base.fail_faces, f) ? 2.5f : 0.0f), f);
   }
   for (int e : edges) {

@@ -17,7 +17,11 @@ float dualPointRadius(int face_count);
 // One piece each: the real view's edge e and vertex v; the dual view's ring around a dual point
 // `shown` of face f drawn with `radius`, the dual edge a–b of edge e, and the dual face `poly`
 // of vertex v (fill and outline). Ids as the features' own (render/ids.h).
+// The real view's pieces also go into the scene's x-ray lists, thin, so a highlighted feature
+// behind nearer geometry is outlined through it: the edge, the vertex, and a face's boundary
+// loops (addHighlightFaceOutline; its fill is a colour change of the base scene).
 void addHighlightEdge(Scene& real, const DualModel& m, int e);
+void addHighlightFaceOutline(Scene& real, const DualModel& m, int f);
 void addHighlightVertex(Scene& real, const DualModel& m, int v);
 void addHighlightDualPoint(Scene& dual, const Vec3& shown, float radius, int f);
 void addHighlightDualEdge(Scene& dual, const Vec3& a, const Vec3& b, int e);

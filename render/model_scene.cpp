@@ -316,6 +316,8 @@ Scene buildRealScene(const DualModel& m, const Overlay& ov, const RealSceneOptio
   for (int v : ov.highlight_vertices)
     if (v >= 0 && v < int(m.vertices.size()))
       addHighlightVertex(s, m, v);
+  for (int f : ov.highlight_faces)
+    if (f >= 0 && f < nf) addHighlightFaceOutline(s, m, f);
 
   if (o.table && m.table_dual.allFinite() && m.table_dual.norm() > 0) {
     // Table plane: y = −1/|table_dual| (its dual point lies on −v, §5.5.2), nudged below the
@@ -370,11 +372,13 @@ Scene buildRealScene(const DualModel& m, const Overlay& ov, const RealSceneOptio
     Vec3 dir = (b - a);
     const double ext = 0.12 * r;
     if (dir.norm() > 0) dir.normalize();
-    addLine(s.xray_lines, a - ext * dir, b + ext * dir, kGrasp, 2.6f, makeId(IdKind::Axis, 3));
+    addLine(o.see_through ? s.xray_lines : s.lines, a - ext * dir, b + ext * dir, kGrasp, 2.6f, makeId(IdKind::Axis, 3));
   }
+  // Depth-tested unless see-through: a grasp point on a face hidden from the eye is hidden too,
+  // so no point seems to lie on the nearer face.
   for (int i = 0; i < int(ov.grasp_points.size()); ++i) {
     bool cur = i == ov.current_point;
-    addPoint(s.xray_points, ov.grasp_points[size_t(i)], cur ? kGrasp : withAlpha(kGrasp, 1),
+    addPoint(o.see_through ? s.xray_points : s.points, ov.grasp_points[size_t(i)], cur ? kGrasp : withAlpha(kGrasp, 1),
              cur ? 6.5f : 4.0f, makeId(IdKind::GraspPoint, uint32_t(i)));
   }
   bool has_go = false, has_gi = false, has_pad = false, has_body = false;

@@ -49,6 +49,7 @@ struct RealSceneOptions {
   bool hull = false;  // translucent convex hull
   bool table = true, axes = true, labels = true;
   bool face_colors = false;  // a distinct pastel per face instead of one colour
+  bool see_through = false;  // grasp points and axis drawn over nearer geometry (else depth-tested)
   int max_labels = 80;       // labels on at most this many faces, the largest (0: none)
   int max_vertex_points = 20000;
   // Edges: a model with at most `all_edges_up_to` edges draws every model edge (the boundary

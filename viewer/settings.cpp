@@ -25,7 +25,7 @@ const ToggleEntry kToggles[] = {
     {"legend", &DisplayToggles::legend},       {"compress", &DisplayToggles::compress},
     {"table", &DisplayToggles::table},         {"axes", &DisplayToggles::axes},
     {"face-colors", &DisplayToggles::face_colors}, {"gripper-models", &DisplayToggles::gripper_models},
-    {"frame-time", &DisplayToggles::frame_time},
+    {"frame-time", &DisplayToggles::frame_time},   {"see-through", &DisplayToggles::see_through},
 };
 
 
@@ -128,6 +128,7 @@ render::RealSceneOptions realSceneOptions(const DisplayToggles& t) {
   ro.table = t.table;
   ro.axes = t.axes;
   ro.face_colors = t.face_colors;
+  ro.see_through = t.see_through;
   return ro;
 }
 

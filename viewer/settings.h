@@ -16,6 +16,7 @@ struct DisplayToggles {
   bool gripper = true, legend = true, compress = true, table = true, axes = true;
   bool face_colors = false;
   bool gripper_models = false;  // G_o and G_i over the gripper (the dual-model lesson, §4.1)
+  bool see_through = false;     // grasp points and axis drawn through nearer geometry
   bool frame_time = true;       // the ms/frame readout in the menu bar (never in screenshots)
   bool operator==(const DisplayToggles&) const = default;
 };
