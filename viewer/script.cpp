@@ -38,6 +38,8 @@ const std::map<std::string, Arity>& verbs() {
       {"lesson-step", {1, 1, false}},  {"expect-lesson-step", {1, 1, false}}, {"print-lesson", {0, 0, false}},
       {"close-lesson", {0, 0, false}}, {"origin", {1, 3, false}}, {"zoom", {2, 2, false}},
       {"presenter", {1, 1, false}},    {"palette", {1, 1, false}},
+      {"drag-origin", {2, 3, false}}, {"expect-sign", {2, 2, false}},
+      {"print-origin", {0, 0, false}}, {"print-layout", {0, 0, false}},
   };
   return v;
 }

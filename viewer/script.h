@@ -13,6 +13,11 @@
 //   tap right|left|up|down|n|[|]|pagedown|pageup|shift+right|shift+left (a key press and
 //   release before the next frame) |
 //   origin X Y Z | origin centroid (the dualization origin, §3.2: file frame and units) |
+//   drag-origin DX DY [axis] (a drag of the origin's handle by DX, DY pixels; axis: as with
+//   Shift held) | expect-sign FACE +|- |
+//   print-origin (one `origin x= y= z= shift= plus= minus= ch= d= s=` line on stdout) |
+//   print-layout (`layout window W H`, `layout card X Y W H` and one `layout legend V X0 Y0 X1 Y1`
+//   per view whose legend panel shows; window coordinates) |
 //   presenter on|off | palette standard|high-contrast | zoom real|dual FACTOR (> 1 closer; 1 fits) |
 //   lesson FILE | lesson-next | lesson-prev | lesson-step K | expect-lesson-step K | close-lesson |
 //   print-lesson (one `lesson step=K/N window=W,H caption_box=X,Y,W,H caption_text=X,Y,W,H` line:
