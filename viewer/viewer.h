@@ -83,19 +83,13 @@ public:
   // shift+right, shift+left) delivered before the next frame, as a tap shorter than a frame
   // arrives (script `tap`); false for another name.
   bool tapKey(const std::string& name);
-  // The dualization origin (§3.2) in the mesh file's frame and units; nullopt: the centroid
-  // (moved off a face plane when it lies on one). Rebuilds the model from the prepared mesh;
-  // false with the reason in `why` (and the error shown) when the origin is too close to a
-  // face plane or no model is open — the previous model stays. The origin panel, the script
-  // and lesson command `origin` and the lesson transitions all go through it.
-  bool setDualizationOrigin(std::optional<Vec3> origin_in_file, std::string* why);
-
   // Moves the dualization origin to `origin_in_file` (file frame, file units; nullopt: the
   // volume centroid, moved off a face plane when one passes through it) without rebuilding the
   // model: faces, loops, edges and the hull stay, offsets, dual points and signs follow (§3.2,
   // core/dualization_origin.h); the plan is dropped (its FPO sets used the old signs). False,
   // with the reason in `why` (in the mesh unit), when a face plane passes within the clearance;
-  // the previous origin then stays.
+  // the previous origin then stays. The origin panel, the script and lesson command `origin`
+  // and the lesson transitions all go through it.
   bool setDualizationOrigin(std::optional<Vec3> origin_in_file, std::string* why);
 
 private:
