@@ -63,6 +63,27 @@ int completePath(ImGuiInputTextCallbackData* data) {
   return 0;
 }
 
+// The rows of a sortable table in the order its header's sort asks for (ImGui's sort specs of
+// the table being drawn): `key(row, column)` is the value sorted on. Sorted again only when the
+// model or the sort changes; rows of equal keys keep their id order.
+template <class Order, class Key>
+const std::vector<int>& sortedRows(Order& order, const DualModel& m, size_t n, Key key) {
+  int col = -1;
+  bool asc = true;
+  if (ImGuiTableSortSpecs* ss = ImGui::TableGetSortSpecs(); ss && ss->SpecsCount > 0)
+    col = ss->Specs[0].ColumnIndex, asc = ss->Specs[0].SortDirection == ImGuiSortDirection_Ascending;
+  if (order.model != &m || order.column != col || order.ascending != asc || order.rows.size() != n) {
+    order.rows.resize(n);
+    std::iota(order.rows.begin(), order.rows.end(), 0);
+    if (col >= 0)
+      std::stable_sort(order.rows.begin(), order.rows.end(), [&](int a, int b) {
+        return asc ? key(a, col) < key(b, col) : key(a, col) > key(b, col);
+      });
+    order.model = &m, order.column = col, order.ascending = asc;
+  }
+  return order.rows;
+}
+
 }  // namespace
 
 void Viewer::drawUi() {
@@ -239,22 +260,10 @@ void Viewer::panelTables() {
         if (k == 2) glossaryHover({"sign"});
         if (k == 4) glossaryHover({"hull"});
       }
-      int col = -1;
-      bool asc = true;
-      if (ImGuiTableSortSpecs* ss = ImGui::TableGetSortSpecs(); ss && ss->SpecsCount > 0)
-        col = ss->Specs[0].ColumnIndex, asc = ss->Specs[0].SortDirection == ImGuiSortDirection_Ascending;
-      if (face_order_.model != &m || face_order_.column != col || face_order_.ascending != asc) {
-        std::vector<int>& order = face_order_.rows;
-        order.resize(m.faces.size());
-        std::iota(order.begin(), order.end(), 0);
-        auto key = [&](int f) {
-          const Face& x = m.faces[size_t(f)];
-          return col == 1 ? x.dual.norm() : col == 2 ? double(x.sign) : col == 3 ? planeDistance(x.dual) : col == 4 ? double(x.on_hull) : double(f);
-        };
-        if (col >= 0) std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return asc ? key(a) < key(b) : key(a) > key(b); });
-        face_order_.model = &m, face_order_.column = col, face_order_.ascending = asc;
-      }
-      const std::vector<int>& order = face_order_.rows;
+      const std::vector<int>& order = sortedRows(face_order_, m, m.faces.size(), [&](int f, int col) {
+        const Face& x = m.faces[size_t(f)];
+        return col == 1 ? x.dual.norm() : col == 2 ? double(x.sign) : col == 3 ? planeDistance(x.dual) : col == 4 ? double(x.on_hull) : double(f);
+      });
       ImGuiListClipper clip;
       clip.Begin(int(order.size()));
       while (clip.Step())
@@ -289,21 +298,10 @@ void Viewer::panelTables() {
       ImGui::TableSetupColumn("faces (dual face)");
       ImGui::TableSetupScrollFreeze(0, 1);
       ImGui::TableHeadersRow();
-      int col = -1;
-      bool asc = true;
-      if (ImGuiTableSortSpecs* ss = ImGui::TableGetSortSpecs(); ss && ss->SpecsCount > 0)
-        col = ss->Specs[0].ColumnIndex, asc = ss->Specs[0].SortDirection == ImGuiSortDirection_Ascending;
-      if (vertex_order_.model != &m || vertex_order_.column != col || vertex_order_.ascending != asc) {
-        std::vector<int>& order = vertex_order_.rows;
-        order.resize(m.vertices.size());
-        std::iota(order.begin(), order.end(), 0);
-        auto key = [&](int v) {
-          return col == 1 ? m.vertices[size_t(v)].position.norm() : col == 2 ? double(m.vertices[size_t(v)].faces.size()) : double(v);
-        };
-        if (col >= 0) std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return asc ? key(a) < key(b) : key(a) > key(b); });
-        vertex_order_.model = &m, vertex_order_.column = col, vertex_order_.ascending = asc;
-      }
-      const std::vector<int>& order = vertex_order_.rows;
+      const std::vector<int>& order = sortedRows(vertex_order_, m, m.vertices.size(), [&](int v, int col) {
+        const Vertex& x = m.vertices[size_t(v)];
+        return col == 1 ? x.position.norm() : col == 2 ? double(x.faces.size()) : double(v);
+      });
       ImGuiListClipper clip;
       clip.Begin(int(order.size()));
       while (clip.Step())
@@ -313,7 +311,7 @@ void Viewer::panelTables() {
           ImGui::TableNextRow();
           ImGui::TableNextColumn();
           ImGui::PushID(v);
-          if (ImGui::Selectable(std::to_string(v).c_str(), selected_.vertex == v, ImGuiSelectableFlags_SpanAllColumns))
+          if (ImGui::Selectable(vertexLabel(m, v).c_str(), selected_.vertex == v, ImGuiSelectableFlags_SpanAllColumns))
             selected_ = Link{-1, v, -1};
           if (ImGui::IsItemHovered()) table_hover_ = Link{-1, v, -1};
           ImGui::PopID();
