@@ -5,12 +5,13 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/planner_limits.h"
 
 namespace dg::app {
 
 struct OptionLimits {
-  int max_rolls = 3600;            // 0.1° steps; each roll multiplies the poses tested
-  int max_points_per_pair = 1000;  // grasp points per face pair
+  int max_rolls = kMaxRolls;
+  int max_points_per_pair = kMaxPointsPerPair;
   int max_threads = 1024;
   int max_face_id = 100000000;     // --rest, --body, --point: ids, far above any real model
 };

@@ -15,6 +15,7 @@
 #include "viewer/numbers.h"
 #include "core/error.h"
 #include "core/feature_names.h"
+#include "core/planner_limits.h"
 
 namespace dg::viewer {
 
@@ -425,8 +426,8 @@ void Viewer::panelPlanner() {
   ImGui::SameLine();
   ImGui::SetNextItemWidth(110 * ui_scale_);
   ImGui::InputInt("points/pair", &settings_.points_per_pair);
-  settings_.rolls = std::clamp(settings_.rolls, 1, 3600);
-  settings_.points_per_pair = std::clamp(settings_.points_per_pair, 1, 1000);
+  settings_.rolls = std::clamp(settings_.rolls, 1, kMaxRolls);
+  settings_.points_per_pair = std::clamp(settings_.points_per_pair, 1, kMaxPointsPerPair);
   float pf = float(settings_.pad_fraction);
   ImGui::SetNextItemWidth(110 * ui_scale_);
   if (ImGui::SliderFloat("pad fraction", &pf, 0, 1, "%.2f")) settings_.pad_fraction = pf;

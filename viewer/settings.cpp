@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/input_file.h"
 #include "core/output_file.h"
+#include "core/planner_limits.h"
 
 namespace dg::viewer {
 
@@ -31,6 +32,16 @@ const ToggleEntry kToggles[] = {
 
 
 }  // namespace
+
+std::optional<double> numberIn(const std::string& text, double lo, double hi) {
+  try {
+    size_t used = 0;
+    const double x = std::stod(text, &used);
+    if (used == text.size() && std::isfinite(x) && x >= lo && x <= hi) return x;
+  } catch (const std::exception&) {
+  }
+  return std::nullopt;
+}
 
 bool* findToggle(DisplayToggles& t, const std::string& name) {
   for (const ToggleEntry& e : kToggles)
@@ -79,21 +90,12 @@ ViewerSettings parseSettings(const std::string& text, std::vector<std::string>* 
   ViewerSettings s;
   std::istringstream in(text);
   std::string line;
+  // A value outside its range (or no number) leaves the default.
   auto toInt = [](const std::string& v, int lo, int hi, int& out) {
-    try {
-      size_t used = 0;
-      int x = std::stoi(v, &used);
-      if (used == v.size() && x >= lo && x <= hi) out = x;
-    } catch (const std::exception&) {
-    }
+    if (auto x = numberIn(v, lo, hi); x && *x == std::floor(*x)) out = int(*x);
   };
   auto toDouble = [](const std::string& v, double lo, double hi, auto& out) {
-    try {
-      size_t used = 0;
-      double x = std::stod(v, &used);
-      if (used == v.size() && std::isfinite(x) && x >= lo && x <= hi) out = static_cast<std::decay_t<decltype(out)>>(x);
-    } catch (const std::exception&) {
-    }
+    if (auto x = numberIn(v, lo, hi)) out = static_cast<std::decay_t<decltype(out)>>(*x);
   };
   while (std::getline(in, line)) {
     if (line.empty() || line[0] == '#') continue;
@@ -108,8 +110,8 @@ ViewerSettings parseSettings(const std::string& text, std::vector<std::string>* 
       if (bool* b = findToggle(s.display, k.substr(7)); b && (v == "0" || v == "1")) *b = v == "1";
     } else if (k == "gripper") s.gripper = v;
     else if (k == "unit" && (v == "mm" || v == "cm" || v == "m" || v == "in")) s.unit = v;
-    else if (k == "rolls") toInt(v, 1, 3600, s.rolls);
-    else if (k == "points_per_pair") toInt(v, 1, 1000, s.points_per_pair);
+    else if (k == "rolls") toInt(v, 1, kMaxRolls, s.rolls);
+    else if (k == "points_per_pair") toInt(v, 1, kMaxPointsPerPair, s.points_per_pair);
     else if (k == "pad_fraction") toDouble(v, 0, 1, s.pad_fraction);
     else if (k == "msaa") {
       if (v == "auto") s.msaa = 0;
@@ -190,12 +192,7 @@ std::optional<render::palette::Scheme> parsePalette(const std::string& text) {
 }
 
 std::optional<float> parseUiScale(const std::string& text) {
-  try {
-    size_t used = 0;
-    const double x = std::stod(text, &used);
-    if (used == text.size() && std::isfinite(x) && x >= kMinUiScale && x <= kMaxUiScale) return float(x);
-  } catch (const std::exception&) {
-  }
+  if (auto x = numberIn(text, kMinUiScale, kMaxUiScale)) return float(*x);
   return std::nullopt;
 }
 

@@ -62,6 +62,9 @@ ViewerSettings parseSettings(const std::string& text, std::vector<std::string>* 
 // "standard" / "high-contrast"; parsePalette gives nullopt for any other text.
 const char* paletteName(render::palette::Scheme s);
 std::optional<render::palette::Scheme> parsePalette(const std::string& text);
+// The whole text as a finite number within lo..hi, else nullopt: the one number rule of the
+// settings file and of --ui-scale (a bad value leaves the default).
+std::optional<double> numberIn(const std::string& text, double lo, double hi);
 // The UI scale from text: a number from kMinUiScale to kMaxUiScale, else nullopt.
 inline constexpr float kMinUiScale = 1, kMaxUiScale = 3;
 std::optional<float> parseUiScale(const std::string& text);
