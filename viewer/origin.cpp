@@ -88,17 +88,7 @@ void Viewer::applyOrigin(OriginOutcome out) {
   pair_counts_gripper_ = gripperKey(out.request.gripper);
   // The plan was made with the old signs (FPO_d, (7.1.10)): it is dropped, as for a new model;
   // faces, vertices and edges keep their ids, so hover and selection stay.
-  if (job_.running()) job_.cancel();
-  plan_.reset();
-  checker_.reset();
-  plan_model_.reset();
-  step_ = {-1, 0, 0};
-  report_ = {};
-  sweep_.clear();
-  sweep_key_ = {-2, -2};
-  playing_ = false;
-  face_order_ = vertex_order_ = {};
-  signs_model_ = nullptr;
+  dropPlanAndTables();
   if (out.scenes && out.request.scenes == settings_.display) {
     prebuilt_ = std::move(out.scenes);
     prebuilt_model_ = model_;

@@ -257,6 +257,20 @@ bool Viewer::rebuildModel(const ModelOptions& mo, std::string* why) {
   }
 }
 
+void Viewer::dropPlanAndTables() {
+  if (job_.running()) job_.cancel();  // its outcome is for the old model and is dropped
+  plan_.reset();
+  checker_.reset();
+  plan_model_.reset();
+  step_ = {-1, 0, 0};
+  report_ = {};
+  sweep_.clear();
+  sweep_key_ = {-2, -2};
+  playing_ = false;
+  face_order_ = vertex_order_ = {};  // keyed by the model's address, which a later one may reuse
+  signs_model_ = nullptr;
+}
+
 void Viewer::setModel(std::shared_ptr<const DualModel> m) {
   model_ = std::move(m);
   origin_base_ = model_;  // origin moves start from the model as built
@@ -264,20 +278,10 @@ void Viewer::setModel(std::shared_ptr<const DualModel> m) {
   origin_drag_.reset();
   origin_message_.clear();
   pair_counts_.reset();
-  face_order_ = vertex_order_ = {};  // keyed by the model's address, which a later one may reuse
-  signs_model_ = nullptr;
-  if (job_.running()) job_.cancel();  // its outcome is for the old model and is dropped
-  plan_.reset();
-  checker_.reset();
-  plan_model_.reset();
+  dropPlanAndTables();
   plan_error_.clear();
-  step_ = {-1, 0, 0};
-  report_ = {};
-  sweep_.clear();
-  sweep_key_ = {-2, -2};
   view_hover_ = table_hover_ = selected_ = {};
   forced_hover_.reset();
-  playing_ = false;
   for (View& v : views_) v.target = Vec3::Zero(), v.zoom = 1;
   radius_valid_ = false;
   scenes_dirty_ = pose_dirty_ = true;

@@ -101,6 +101,9 @@ private:
   void cancelLoad();
   bool rebuildModel(const ModelOptions& mo, std::string* why = nullptr);
   void setModel(std::shared_ptr<const DualModel> m);
+  // A new model, or the same one dualized about another origin: the plan, the step, the roll
+  // sweep and the tables' sorted rows were for the old one and go (a running planner is cancelled).
+  void dropPlanAndTables();
   // ---- the dualization origin (origin.cpp)
   // Like setDualizationOrigin, but on the worker for large models (a drag: the latest wins).
   void requestOrigin(std::optional<Vec3> origin_in_file);
