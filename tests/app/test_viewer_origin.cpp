@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "core/feature_names.h"
 #include "viewer_window.h"
 #include "core/dual_model.h"
 #include "core/gripper.h"
@@ -49,9 +50,7 @@ std::string xyz(const Vec3& p) {
 TEST_F(ViewerWindow, OriginAcrossAFacePlaneFlipsItsSign) {
   const std::string path = kAssets + "fig1-offcentre-notch.obj";
   const DualModel m = loadDualModel(path);
-  int e = -1;
-  for (size_t f = 0; f < m.faces.size(); ++f)
-    if (m.faces[f].name == "E") e = int(f);
+  const int e = findFace(m, "E");
   ASSERT_GE(e, 0);
   // E's plane in the file frame, from a vertex of E and its outward normal.
   const Vec3 n = m.frame.directionToFile(m.faces[size_t(e)].normal);

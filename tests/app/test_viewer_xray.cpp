@@ -4,6 +4,7 @@
 // points are depth-tested (those on the far face of pair C-I are hidden) unless see-through.
 #include <gtest/gtest.h>
 
+#include "core/feature_names.h"
 #include "viewer_window.h"
 #include "core/dual_model.h"
 #include "render/palette.h"
@@ -14,9 +15,7 @@ namespace {
 TEST_F(ViewerWindow, HiddenFaceIsOutlinedThroughTheGeometry) {
   const std::string path = kAssets + "fig1-offcentre-notch.obj";
   const DualModel m = loadDualModel(path);
-  int e = -1;
-  for (size_t f = 0; f < m.faces.size(); ++f)
-    if (m.faces[f].name == "E") e = int(f);
+  const int e = findFace(m, "E");
   ASSERT_GE(e, 0);
   const RunResult r = view("open " + path + "\nwait-frames 3\nscreenshot-ids " + p("a") + "\nhover face E\nwait-frames 3\n"
                            "screenshot-ids " + p("b") + "\nquit\n");
