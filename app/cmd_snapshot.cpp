@@ -1,5 +1,5 @@
 // `dualgrasp snapshot FILE -o OUT.png [--size WxH] [--view both|real|dual] [--camera AZ,EL[,DIST]]
-// [--highlight ...] [--hull] [--ortho] [--legend corner|none] [--info-box]
+// [--highlight ...] [--hull] [--ortho] [--legend corner|margin|none] [--info-box]
 // [--pair K [--point P] [--roll DEG] [--gripper G]] [--timings] ...`: renders the real and/or dual view headless (EGL) into
 // a PNG. Same inputs, same machine → same bytes. The PNG is written whole or not at all.
 // `dualgrasp snapshot --jobs FILE`: one snapshot per line of a JSON Lines file through one

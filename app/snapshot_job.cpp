@@ -202,7 +202,7 @@ void addSnapshotOptions(CLI::App& cmd, SnapshotArgs& a) {
   cmd.add_flag("--info-box,--ui", a.info_box,
                "Draw a small box with the model's counts and these settings (not the viewer's panels; --ui is the old name)");
   cmd.add_flag("--ortho", a.ortho, "Orthographic (parallel) projection in both views");
-  cmd.add_option("--legend", a.legend, "corner: each view's legend in the corner where it covers no geometry; none: no legend")
+  cmd.add_option("--legend", a.legend, "corner: each view's legend in the corner where it covers no geometry (the view moved clear of it); margin: in a strip beside the view's geometry, never over it; none: no legend")
       ->capture_default_str();
 }
 
@@ -226,7 +226,8 @@ SnapshotState resolveSnapshotArgs(const SnapshotArgs& a) {
   o.orthographic = a.ortho;
   if (a.legend == "corner") o.frame.legend = render::LegendMode::Corner;
   else if (a.legend == "none") o.frame.legend = render::LegendMode::None;
-  else throw Error("--legend", "unknown placement '" + a.legend + "' (use corner or none)");
+  else if (a.legend == "margin") o.frame.legend = render::LegendMode::Margin;
+  else throw Error("--legend", "unknown placement '" + a.legend + "' (use corner, margin or none)");
   o.ids = false;  // the PNG needs only the labels' visibility
   render::validateSnapshotOptions(o);
   if (!a.pair && (a.point != 0 || a.roll != 0)) throw Error("snapshot", "--point and --roll need --pair");

@@ -98,6 +98,32 @@ float autoTextScale(int view_width, int view_height) {
   return std::max(1.2f, float(std::min(view_width, view_height)) / 400.0f);
 }
 
+float autoWidthScale(int view_width, int view_height) {
+  return std::max(1.0f, float(std::min(view_width, view_height)) / 800.0f);
+}
+
+namespace {
+// The labels' and legend's pixel size in a view of area `a`: one rule for layout and strip.
+OverlayLayoutOptions overlayOptions(const Viewport& a, const FrameOptions& o) {
+  OverlayLayoutOptions lo;
+  lo.text_px = textPixels(o.text_scale > 0 ? o.text_scale : autoTextScale(a.width, a.height));
+  lo.legend = o.legend;
+  return lo;
+}
+// One view's width scale: the same for its ID and colour passes, so picking sees what is drawn.
+float widthScale(const ViewDraw& d, const FrameOptions& o) {
+  return o.width_scale > 0 ? o.width_scale : autoWidthScale(d.viewport.width + d.strip, d.viewport.height);
+}
+}  // namespace
+
+Viewport geometryViewport(const Scene& scene, const Viewport& area, const FrameOptions& o) {
+  Viewport v = area;
+  if (o.legend != LegendMode::Margin) return v;
+  v.width -= int(legendStrip(scene, Font::standard(), overlayOptions(area, o), float(area.width)));
+  v.width = std::max(v.width, 1);
+  return v;
+}
+
 // ---------------------------------------------------------------- GPU buffers
 
 namespace {
@@ -467,6 +493,8 @@ struct Renderer::Impl {
     glScissor(v.x, y, v.width, v.height);
   }
 
+  float width_scale = 1;  // of the view being drawn (FrameOptions::width_scale)
+
   void setCommon(Program& p, const ViewDraw& d, float bias) {
     p.use();
     const float aspect = float(d.viewport.width) / float(std::max(d.viewport.height, 1));
@@ -475,7 +503,7 @@ struct Renderer::Impl {
     glUniformMatrix4fv(p.uniform("u_proj"), 1, GL_FALSE, proj.data());
     glUniform2f(p.uniform("u_viewport"), float(d.viewport.width), float(d.viewport.height));
     glUniform1f(p.uniform("u_depth_bias"), bias);
-    glUniform1f(p.uniform("u_width_scale"), 1.0f);
+    glUniform1f(p.uniform("u_width_scale"), width_scale);
   }
 
   void drawTriangles(Program& p, const ViewDraw& d, const GpuScene::Buffer& b, bool lit,
@@ -647,9 +675,11 @@ struct Renderer::Impl {
   void overlayPass(const ViewDraw& d, const ViewTransform& t, const IdImage* ids,
                    const FrameOptions& o, Frame& frame, int view_index) {
     const Scene& s = *d.scene;
-    OverlayLayoutOptions lo;
-    lo.text_px = textPixels(o.text_scale > 0 ? o.text_scale : autoTextScale(d.viewport.width, d.viewport.height));
-    lo.legend = o.legend;
+    // The view's whole area: its geometry's viewport and the legend's strip beside it.
+    Viewport area = d.viewport;
+    area.width += d.strip;
+    OverlayLayoutOptions lo = overlayOptions(area, o);
+    lo.strip = float(d.strip);
     const OverlayLayout L = layoutOverlay(s, t, ids, font, lo);
     const Color halo{1, 1, 1, 0.92f}, ink{0.1f, 0.1f, 0.15f, 1};
     std::vector<UiBatch> b;
@@ -691,7 +721,11 @@ struct Renderer::Impl {
     }
     // A view that does not start at the left edge gets a divider line there.
     if (d.viewport.x > 0) appendRect(batch(b, 0), 0, 0, 2, float(d.viewport.height), {0.55f, 0.55f, 0.58f, 1});
-    drawUi(b, d.viewport);
+    // The legend's strip starts at a thin line, so the cut-off geometry reads as a margin.
+    if (d.strip > 0)
+      appendRect(batch(b, 0), float(d.viewport.width), 0, float(d.viewport.width) + 1, float(d.viewport.height), {0.75f, 0.75f, 0.78f, 1});
+    if (d.strip > 0) setViewport(area);
+    drawUi(b, area);
     mark("labels and legend");
 
     // What went where, in image pixels.
@@ -785,6 +819,7 @@ Frame Renderer::render(const std::vector<ViewDraw>& views, const FrameOptions& o
     m.mark("id: clear");
     for (const ViewDraw& d : views) {
       m.setViewport(d.viewport);
+      m.width_scale = widthScale(d, o);
       m.idPass(d);
     }
     frame.ids.width = o.width;
@@ -810,6 +845,7 @@ Frame Renderer::render(const std::vector<ViewDraw>& views, const FrameOptions& o
   m.mark("colour: clear");
   for (size_t i = 0; i < views.size(); ++i) {
     m.setViewport(views[i].viewport);
+    m.width_scale = widthScale(views[i], o);
     m.colorPass(views[i]);
     m.overlayPass(views[i], frame.views[i], o.id_pass ? &frame.ids : nullptr, o, frame, int(i));
   }

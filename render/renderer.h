@@ -66,6 +66,9 @@ struct FrameOptions {
   // Text size: 10·text_scale pixels (render/font.h); 0: from each view's size, so that text
   // scales with the image (autoTextScale).
   float text_scale = 0;
+  // Line widths and point radii (Scene pixels) are multiplied by this; 0: from each view's size,
+  // so that lines and dual points keep their share of a larger image (autoWidthScale).
+  float width_scale = 0;
   LegendMode legend = LegendMode::Corner;  // where each view's title, legend and notes go
   bool id_pass = true;   // needed for anchored labels and Frame::ids
   bool read_color = true;
@@ -78,7 +81,10 @@ struct ViewDraw {
   const Scene* scene = nullptr;
   const GpuScene* gpu = nullptr;
   Camera camera;
-  Viewport viewport;
+  Viewport viewport;  // where the geometry goes (image pixels)
+  // LegendMode::Margin: the width of the strip right of `viewport` that holds the view's panel
+  // (geometryViewport gives both); 0: the panel goes into a corner of the viewport.
+  int strip = 0;
 };
 
 // A piece of text the frame drew, in image pixels (tests check that none is clipped or
@@ -145,5 +151,15 @@ int textHeight(float scale);
 // The text scale a view of that size gets when FrameOptions::text_scale is 0: 1/400 of its
 // shorter side (12 px text at 480, 20 px at 800, 48 px at 1920), at least 1.2.
 float autoTextScale(int view_width, int view_height);
+// The width scale a view of that size gets when FrameOptions::width_scale is 0: 1 up to a
+// shorter side of 800 pixels (the size the scenes' pixel widths are chosen for), then in
+// proportion (2 at 1600, 2.7 at 2160).
+float autoWidthScale(int view_width, int view_height);
+
+// The part of a view's `area` its geometry goes into (ViewDraw::viewport): all of it, except
+// with LegendMode::Margin, where the strip for the legend at the right is taken off
+// (text_layout.h, legendStrip; ViewDraw::strip = area.width − the result's width). Image
+// pixels. Draws that share a view (a highlight over its base scene) use the base scene's.
+Viewport geometryViewport(const Scene& scene, const Viewport& area, const FrameOptions& options);
 
 }  // namespace dg::render

@@ -82,8 +82,10 @@ Snapshot renderSnapshot(Renderer& renderer, const SnapshotScenes& scenes, const 
     ViewDraw d;
     d.scene = &s;
     d.gpu = &g;
-    d.viewport = vp;
-    const double aspect = double(vp.width) / double(vp.height);
+    // With the legend in a margin the geometry gets the area less the strip, fitted to it.
+    d.viewport = geometryViewport(s, vp, o.frame);
+    d.strip = vp.width - d.viewport.width;
+    const double aspect = double(d.viewport.width) / double(d.viewport.height);
     d.camera = fitCamera(o.rotation, s.radius, aspect, zoom, 30, o.orthographic);
     if (is_real && o.distance) {
       d.camera.distance = *o.distance;

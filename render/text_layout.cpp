@@ -146,7 +146,20 @@ int coveredBy(const TextBox& b, const Scene& s, const ViewTransform& t, const Id
   return n;
 }
 
+// Margin mode's line width: a third of the view's whole area.
+float stripTextWidth(const Font& font, const OverlayLayoutOptions& o, float area_width) {
+  return std::max(4 * o.text_px, area_width / 3 - 2 * o.margin - 2 * panelMetrics(font, o.text_px).pad);
+}
+
 }  // namespace
+
+float legendStrip(const Scene& s, const Font& font, const OverlayLayoutOptions& o, float area_width) {
+  if (o.legend != LegendMode::Margin) return 0;
+  float swatch = 0;
+  const Panel p = buildPanel(s, font, o, stripTextWidth(font, o, area_width), "", swatch);
+  if (p.lines.empty()) return 0;
+  return std::min(std::ceil(p.width) + 2 * o.margin, std::floor(0.4f * area_width));
+}
 
 OverlayLayout layoutOverlay(const Scene& s, const ViewTransform& t, const IdImage* ids,
                             const Font& font, const OverlayLayoutOptions& o) {
@@ -175,7 +188,10 @@ OverlayLayout layoutOverlay(const Scene& s, const ViewTransform& t, const IdImag
   const bool geometry = !s.opaque.empty() || !s.lines.empty() || !s.points.empty() || !s.translucent.empty();
   // A panel over geometry keeps to half the view; a caption strip may use all of it.
   const PanelMetrics pm = panelMetrics(font, px);
-  const float max_text = std::max(4 * px, (geometry ? 0.5f : 1.0f) * (W - 2 * o.margin) - 2 * pm.pad);
+  const bool in_strip = o.legend == LegendMode::Margin && o.strip > 0;
+  // In the strip, lines wrap at what the strip holds (legendStrip sized it for the same lines).
+  const float max_text = in_strip ? std::max(4 * px, o.strip - 2 * o.margin - 2 * pm.pad)
+                                  : std::max(4 * px, (geometry ? 0.5f : 1.0f) * (W - 2 * o.margin) - 2 * pm.pad);
 
   auto placePanel = [&](const std::string& extra) {
     out.lines.clear();
@@ -184,6 +200,21 @@ OverlayLayout layoutOverlay(const Scene& s, const ViewTransform& t, const IdImag
     Panel p = buildPanel(s, font, o, max_text, extra, out.swatch);
     if (p.lines.empty()) return;
     out.has_panel = true;
+    if (in_strip) {
+      // Beside the geometry: the strip right of the view, top aligned; nothing of the view is
+      // under it, so it covers nothing (corner 1: the right side).
+      const float w = std::min(p.width, o.strip - 2 * o.margin), h = std::min(p.height, H - 2 * o.margin);
+      const float x = W + o.margin, y = o.margin;
+      out.corner = 1;
+      out.covered = 0;
+      out.panel = {x, y, x + w, y + h};
+      for (auto& l : p.lines) {
+        l.x += x, l.y += y;
+        l.box = {l.box.x0 + x, l.box.y0 + y, l.box.x1 + x, l.box.y1 + y};
+        out.lines.push_back(l);
+      }
+      return;
+    }
     const float w = std::min(p.width, W - 2 * o.margin), h = std::min(p.height, H - 2 * o.margin);
     int best = 0, best_n = -1;
     for (int c = 0; c < 4; ++c) {
@@ -208,7 +239,7 @@ OverlayLayout layoutOverlay(const Scene& s, const ViewTransform& t, const IdImag
     out.labels.clear();
     out.hidden = 0;
     std::vector<TextBox> taken;
-    if (out.has_panel) taken.push_back(out.panel);
+    if (out.has_panel && !in_strip) taken.push_back(out.panel);
     const float m = o.margin, d = out.halo;
     for (const Candidate& c : visible) {
       const Label& l = s.labels[size_t(c.label)];

@@ -29,12 +29,16 @@ enum class TextRole { Label, Title, Legend, Note };
 enum class LegendMode {
   Corner,  // the first corner (top left, top right, bottom left, bottom right) that covers no geometry
   None,    // no panel: title, legend and notes are left out
+  Margin,  // in a strip at the view's right, beside the geometry and never over it: the view's
+           // geometry is drawn in what is left of its area (legendStrip)
 };
 
 struct OverlayLayoutOptions {
   float text_px = 16;  // pixel size of labels, legend entries and notes; the title is 1.2 ×
   LegendMode legend = LegendMode::Corner;
   float margin = 4;    // free pixels along the view's border
+  // Margin: the strip's width (pixels), right of the view's geometry viewport (legendStrip).
+  float strip = 0;
 };
 
 // The panel's spacing at pixel size px: padding, one legend/note line, the title's line.
@@ -77,6 +81,11 @@ bool anchorSeen(std::uint32_t id, std::uint32_t anchor);
 
 // Greedy line breaking at spaces (a word longer than the width is split by characters).
 std::vector<std::string> wrapText(const std::string& text, float max_width, float px, const Font& font);
+
+// LegendMode::Margin: the width (pixels) of the strip a view of `area_width` gives its panel:
+// the panel's own width (lines wrapped at a third of the area) and the border margins, at most
+// 40 % of the area; 0 when the scene has nothing for the panel or another mode is chosen.
+float legendStrip(const Scene& scene, const Font& font, const OverlayLayoutOptions& options, float area_width);
 
 // `ids`, when given, is the frame's ID image: labels whose anchors it does not show are
 // hidden, and the panel avoids its solid pixels. `view` places the view in that image.

@@ -765,7 +765,8 @@ void Viewer::drawViewOverlays() {
     ImGui::End();
     ImGui::PopStyleColor();
   }
-  if ((!message_.empty() || planMatchesModel()) && !verdictShown()) {  // else the card's header line says it
+  const bool status_shown = (!message_.empty() || planMatchesModel()) && !verdictShown();  // else the card's header says it
+  if (status_shown) {
     const auto& r = views_[1].rect;
     ImGui::SetNextWindowPos(ImVec2(r[0] + r[2] - 8, r[1] + r[3] - 8), ImGuiCond_Always, ImVec2(1, 1));
     ImGui::SetNextWindowBgAlpha(0.0f);
@@ -777,9 +778,11 @@ void Viewer::drawViewOverlays() {
   const Link tip = forced_hover_ ? *forced_hover_ : view_hover_;
   if (model_ && !tip.empty() && !presenter_) {  // presenter mode names it in large type
     if (forced_hover_) {
-      // Scripts have no mouse: pin the tooltip in the dual view's lower left corner.
+      // Scripts have no mouse: pin the tooltip in the dual view's lower left corner, above the
+      // status line when that shows (a long tooltip would cover it).
       const auto& r = views_[1].rect;
-      ImGui::SetNextWindowPos(ImVec2(r[0] + 12, r[1] + r[3] - 12), ImGuiCond_Always, ImVec2(0, 1));
+      const float lift = status_shown ? ImGui::GetTextLineHeightWithSpacing() + 12 : 0.0f;
+      ImGui::SetNextWindowPos(ImVec2(r[0] + 12, r[1] + r[3] - 12 - lift), ImGuiCond_Always, ImVec2(0, 1));
       ImGui::Begin("##pinned", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
                                             ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoInputs);
       ImGui::TextUnformatted(describeLink(*model_, tip).c_str());

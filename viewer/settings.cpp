@@ -28,6 +28,7 @@ const ToggleEntry kToggles[] = {
     {"table", &DisplayToggles::table},         {"axes", &DisplayToggles::axes},
     {"face-colors", &DisplayToggles::face_colors}, {"gripper-models", &DisplayToggles::gripper_models},
     {"frame-time", &DisplayToggles::frame_time},   {"see-through", &DisplayToggles::see_through},
+    {"legend-margin", &DisplayToggles::legend_margin},
 };
 
 

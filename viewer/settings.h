@@ -19,6 +19,7 @@ struct DisplayToggles {
   bool gripper_models = false;  // G_o and G_i over the gripper (the dual-model lesson, §4.1)
   bool see_through = false;     // grasp points and axis drawn through nearer geometry
   bool frame_time = true;       // the ms/frame readout in the menu bar (never in screenshots)
+  bool legend_margin = false;   // each view's legend in a strip beside its geometry, never over it
   bool operator==(const DisplayToggles&) const = default;
 };
 // The toggle called `name` (see toggleNames), nullptr when there is none.

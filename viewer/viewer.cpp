@@ -450,6 +450,7 @@ void Viewer::rebuildScenes() {
   labels_need_ids_ = false;
   for (const View& v : views_)
     for (const render::Label& l : v.scene.labels) labels_need_ids_ |= l.anchor != 0;
+  applyLegendStrips();  // the new legend's strip, before this frame renders
   // The new buffers hold the base colours: the highlight is applied again from scratch.
   lit_faces_.clear();
   lit_links_ = {Link{-2, -2, -2}};
@@ -589,8 +590,41 @@ void Viewer::layout(int ww, int wh) {
   const float dock = (verdictShown() && !presenter_ ? card_h_ : 0.0f) + (lesson_ ? lesson_bar_h_ : 0.0f);
   const float top = presenter_ ? 0.0f : menu_h_, h = std::max(float(wh) - top - dock, 2.0f);
   split_x_ = x0 + std::clamp(settings_.split, 0.1f, 0.9f) * w;
-  views_[0].rect = {x0, top, std::max(split_x_ - x0 - 2, 1.0f), h};
-  views_[1].rect = {split_x_ + 2, top, std::max(x0 + w - split_x_ - 2, 1.0f), h};
+  views_[0].area = {x0, top, std::max(split_x_ - x0 - 2, 1.0f), h};
+  views_[1].area = {split_x_ + 2, top, std::max(x0 + w - split_x_ - 2, 1.0f), h};
+  applyLegendStrips();
+}
+
+void Viewer::applyLegendStrips() {
+  const render::FrameOptions fo = frameOptions();
+  for (View& v : views_) {
+    v.rect = v.area;
+    v.strip = 0;
+    if (fo.legend != render::LegendMode::Margin) continue;
+    // Only what the panel holds: title, legend (as built, plus the highlight's entry), notes.
+    render::Scene panel;
+    panel.title = v.scene.title;
+    panel.legend.assign(v.scene.legend.begin(), v.scene.legend.begin() + std::ptrdiff_t(std::min(v.legend_size, v.scene.legend.size())));
+    panel.legend.push_back({render::palette::kHighlight, "highlighted", render::LegendEntry::Shape::Swatch});
+    panel.notes = v.scene.notes;
+    const render::Viewport area{0, 0, std::max(1, int(std::lround(v.area[2] * fb_scale_))),
+                                std::max(1, int(std::lround(v.area[3] * fb_scale_)))};
+    const render::Viewport g = render::geometryViewport(panel, area, fo);
+    v.strip = float(area.width - g.width) / float(fb_scale_);
+    v.rect[2] = std::max(1.0f, v.area[2] - v.strip);
+  }
+}
+
+render::FrameOptions Viewer::frameOptions() const {
+  render::FrameOptions fo;
+  fo.width = fb_w_;
+  fo.height = fb_h_;
+  fo.samples = samples_;
+  fo.text_scale = 1.6f * ui_scale_ * (presenter_ ? 1.35f : 1.0f);  // labels and legends
+  fo.width_scale = ui_scale_;  // lines and dual points grow with the UI, not with the window
+  fo.background = render::palette::inScheme(render::palette::kBackground, settings_.palette);
+  fo.legend = settings_.display.legend_margin ? render::LegendMode::Margin : render::LegendMode::Corner;
+  return fo;
 }
 
 int Viewer::viewAt(double x, double y) const {
@@ -734,6 +768,7 @@ std::uint32_t Viewer::pickId(double x, double y) {
   render::FrameOptions fo;
   fo.width = fo.height = 1;
   fo.samples = 1;
+  fo.width_scale = frameOptions().width_scale;  // the lines' and points' widths as drawn
   fo.id_pass = true;
   fo.read_color = false;
   ++picks_;
@@ -875,20 +910,20 @@ void Viewer::renderFrame() {
     for (int v = 0; v < 2; ++v) {
       const render::Viewport vp = viewport(v);
       const render::Camera cam = camera(v);
-      draws.push_back({&views_[v].scene, views_[size_t(v)].gpu.get(), cam, vp});
+      // The strip ends where the view's area does (framebuffer pixels, rounded as viewport()).
+      const auto& a = views_[size_t(v)].area;
+      const int strip = views_[size_t(v)].strip > 0
+                            ? std::max(0, std::min(int(std::lround((a[0] + a[2]) * fb_scale_)), fb_w_) - (vp.x + vp.width))
+                            : 0;
+      draws.push_back({&views_[v].scene, views_[size_t(v)].gpu.get(), cam, vp, strip});
       // The highlight after its view, same viewport and camera: equal depths pass (GL_LEQUAL).
       if (views_[size_t(v)].lit_gpu) draws.push_back({&views_[v].lit_scene, views_[size_t(v)].lit_gpu.get(), cam, vp});
     }
-    render::FrameOptions fo;
-    fo.width = fb_w_;
-    fo.height = fb_h_;
-    fo.samples = samples_;
+    render::FrameOptions fo = frameOptions();
     // The full ID pass only where something reads it: anchored labels (models of at most
     // max_labels faces) and screenshot-ids. Hover picking renders its own pixel (pickId).
     fo.id_pass = labels_need_ids_ || (capture && !ids_path_.empty());
     fo.read_color = capture;
-    fo.text_scale = 1.6f * ui_scale_ * (presenter_ ? 1.35f : 1.0f);  // labels and legends
-    fo.background = render::palette::inScheme(render::palette::kBackground, settings_.palette);
     // Panels go into the frame only for a screenshot (they are part of it); otherwise they are
     // drawn on the window after the present, so the next panel-only frame can reuse the views.
     std::function<void()> ui;

@@ -137,6 +137,11 @@ private:
   void layout(int win_w, int win_h);
   int viewAt(double x, double y) const;  // 0 real, 1 dual, -1 neither
   render::Viewport viewport(int view) const;  // framebuffer pixels, origin top left
+  // The views' rects: their areas less the legend's strip when the legend goes in a margin
+  // (render::geometryViewport, sized for the legend with its "highlighted" entry, so that a
+  // hover never moves the view).
+  void applyLegendStrips();
+  render::FrameOptions frameOptions() const;  // size, samples, text scale, legend, background
   std::uint32_t pickId(double x, double y);   // render id under the cursor (window coordinates)
   void handleMouse();
   void handleKeys();
@@ -309,7 +314,9 @@ private:
   struct View {
     double zoom = 1;
     Vec3 target = Vec3::Zero();       // what the camera turns about (pan)
-    std::array<float, 4> rect{};      // x, y, w, h, window coordinates
+    std::array<float, 4> rect{};      // x, y, w, h, window coordinates: where the geometry goes
+    std::array<float, 4> area{};      // the view's whole area: rect and the legend's strip
+    float strip = 0;                  // legend-margin: the strip right of rect (window pixels)
     double radius = 1;                // camera radius, fixed per model and toggles
     render::Scene scene;
     std::unique_ptr<render::GpuScene> gpu;

@@ -2,6 +2,8 @@
 // inside the window, below both views, and overlaps neither view's legend panel; the views
 // give it room (their legends lie above its top); with no plan there is no card. Glossary
 // (viewer/glossary.h): every term the card and the panels explain has a meaning and a section.
+// The legend-margin toggle: zoomed in until the object fills the real view, its legend covers
+// faces in a corner, and none with the legend in a strip beside the view.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -86,6 +88,41 @@ TEST_F(ViewerWindow, VerdictCardIsWholeAndClearOfTheLegends) {
     }
   EXPECT_GT(green, 50);
   EXPECT_GT(red, 50);
+}
+
+TEST_F(ViewerWindow, LegendMarginKeepsTheLegendOffTheGeometry) {
+  const std::string script = "open " + kAssets + "fig1-offcentre-notch.obj\nzoom real 6\nwait-frames 3\nprint-layout\n"
+                             "screenshot-ids " + p("corner.ids") + "\ntoggle legend-margin on\nwait-frames 3\nprint-layout\n"
+                             "screenshot-ids " + p("margin.ids") + "\nhover face A\nwait-frames 3\nprint-layout\nquit\n";
+  const RunResult r = runDualgrasp("view --size 1600x940 --script '" + dir.file("s.txt", script) + "' --settings '" +
+                                       (dir.path / "settings.ini").string() + "'",
+                                   150);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::vector<Layout> l = layouts(r.out);
+  ASSERT_EQ(l.size(), 3u) << r.out;
+  const Ids corner = readIds(p("corner.ids")), margin = readIds(p("margin.ids"));
+  ASSERT_EQ(corner.w, 1600);
+  ASSERT_EQ(margin.w, 1600);
+  auto facesUnder = [](const Ids& ids, const Box& b) {
+    int n = 0;
+    for (int y = int(b.y0); y < int(b.y1) && y < ids.h; ++y)
+      for (int x = int(b.x0); x < int(b.x1) && x < ids.w; ++x) n += render::idKind(ids.at(x, y)) == IdKind::Face;
+    return n;
+  };
+  ASSERT_EQ(l[0].legends.size(), 2u);
+  ASSERT_EQ(l[1].legends.size(), 2u);
+  EXPECT_GT(facesUnder(corner, l[0].legends[0]), 100);  // the corner's panel sits on the object
+  const Box& g = l[1].legends[0];
+  EXPECT_EQ(facesUnder(margin, g), 0);
+  // The object still runs up to the strip: the column left of the panel shows faces.
+  int edge = 0;
+  for (int y = int(g.y0); y < int(g.y1); ++y) edge += render::idKind(margin.at(int(g.x0) - 6, y)) == IdKind::Face;
+  EXPECT_GT(edge, 10);
+  // Both panels in their own halves, and a hover (which adds a "highlighted" entry) moves neither
+  // the strip nor the view: the panels keep their left edges.
+  EXPECT_LE(l[1].legends[0].x1, l[1].legends[1].x0);
+  ASSERT_EQ(l[2].legends.size(), 2u);
+  for (int v = 0; v < 2; ++v) EXPECT_NEAR(l[2].legends[size_t(v)].x0, l[1].legends[size_t(v)].x0, 0.5) << v;
 }
 
 TEST(ViewerGlossary, EveryTermExplainedWithItsSection) {

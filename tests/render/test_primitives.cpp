@@ -1,5 +1,6 @@
-// Primitives drawn from hand-built Scenes: line width in pixels, round point impostors, and
-// order independence of the translucent pass.
+// Primitives drawn from hand-built Scenes: line width in pixels, round point impostors, widths
+// that grow with the image (FrameOptions::width_scale), and order independence of the
+// translucent pass.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,7 +15,7 @@ using dg::testing::gl;
 
 namespace {
 
-Frame draw(const Scene& s, int w = 200, int h = 200, double dist = 5) {
+Frame draw(const Scene& s, int w = 200, int h = 200, double dist = 5, float width_scale = 0) {
   GpuScene g(s);
   ViewDraw d;
   d.scene = &s;
@@ -27,6 +28,7 @@ Frame draw(const Scene& s, int w = 200, int h = 200, double dist = 5) {
   FrameOptions o;
   o.width = w;
   o.height = h;
+  o.width_scale = width_scale;
   return gl().renderer->render({d}, o);
 }
 
@@ -76,6 +78,35 @@ TEST(Primitives, PointsAreRoundSpritesOfTheirRadius) {
   EXPECT_NEAR(n, std::numbers::pi * 400, 0.08 * std::numbers::pi * 400);  // a disc, not the 40×40 square
   EXPECT_NEAR(x1 - x0 + 1, 40, 2);
   EXPECT_EQ(f.ids.at(100 - 18, 100 - 18), 0u);  // the sprite's corner is empty
+}
+
+// Scene widths are chosen for views of up to 800 pixels; a larger image scales them with its
+// size (a 2400-pixel view: 3×), so a 4K figure's lines and dual points are not hairlines and
+// specks. An explicit scale wins; the ID pass draws the same widths (picking sees them).
+TEST(Primitives, WidthsGrowWithTheImage) {
+  DG_REQUIRE_GL();
+  Scene s;
+  addLine(s.lines, Vec3(-1, 0.5, 0), Vec3(1, 0.5, 0), {0, 0, 0, 1}, 3, makeId(IdKind::Edge, 7));
+  addPoint(s.points, Vec3(0, -0.5, 0), {1, 0, 0, 1}, 6, makeId(IdKind::Vertex, 3));
+  auto measure = [&](int size, float scale) {
+    const Frame f = draw(s, size, size, 5, scale);
+    int line = 0, point = 0;
+    for (int y = 0; y < size; ++y) line += f.ids.at(size / 2, y) == makeId(IdKind::Edge, 7);
+    for (int x = 0; x < size; ++x) point += f.ids.at(x, int(std::lround(size * 0.5 + size * 0.5 * 0.5 / (5 * std::tan(std::numbers::pi / 12))))) == makeId(IdKind::Vertex, 3);
+    return std::pair<int, int>(line, point);
+  };
+  EXPECT_FLOAT_EQ(autoWidthScale(800, 1600), 1.0f);
+  EXPECT_FLOAT_EQ(autoWidthScale(2400, 2400), 3.0f);
+  EXPECT_FLOAT_EQ(autoWidthScale(300, 200), 1.0f);
+  const auto [line_small, point_small] = measure(400, 0);
+  const auto [line_large, point_large] = measure(2400, 0);
+  EXPECT_NEAR(line_small, 3, 1);
+  EXPECT_NEAR(line_large, 9, 1);
+  EXPECT_NEAR(point_small, 12, 2);  // the disc's diameter through its centre
+  EXPECT_NEAR(point_large, 36, 2);
+  const auto [line_fixed, point_fixed] = measure(2400, 1);
+  EXPECT_NEAR(line_fixed, 3, 1);
+  EXPECT_NEAR(point_fixed, 12, 2);
 }
 
 TEST(Primitives, TranslucencyDoesNotDependOnDrawOrder) {

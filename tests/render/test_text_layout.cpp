@@ -286,3 +286,75 @@ TEST(TextLayout, ManyFacesKeepTheLabelCountBounded) {
     EXPECT_GT(labels[v], 3);
   }
 }
+
+// --legend margin: each view's panel goes into a strip beside its geometry. Zoomed in so far
+// that the object runs past the geometry's right edge, the panel still has no geometry under
+// it; labels stay in the geometry's viewport; the strips end where the views' areas end.
+TEST(TextLayout, LegendInTheMarginCoversNoGeometry) {
+  DG_REQUIRE_GL();
+  const DualModel m = asset("fig1-offcentre-notch.obj");
+  SnapshotOptions o = sized(1600, 800);
+  o.real_zoom = o.dual_zoom = 3;
+  o.ids = true;
+  o.frame.legend = LegendMode::Margin;
+  const Snapshot s = renderSnapshot(*gl().renderer, m, {}, o);
+  const Frame& f = s.frame;
+  ASSERT_EQ(f.views.size(), 2u);
+  ASSERT_EQ(f.panels.size(), 2u);
+  const int area_end[2] = {800, 1600};
+  for (int v = 0; v < 2; ++v) {
+    SCOPED_TRACE("view " + std::to_string(v));
+    const Viewport& g = f.views[size_t(v)].viewport;
+    const ViewPanel& p = f.panels[size_t(v)];
+    ASSERT_TRUE(p.shown);
+    EXPECT_EQ(p.covered, 0);
+    EXPECT_GE(p.box.x0, g.x + g.width);  // right of the geometry
+    EXPECT_LE(p.box.x1, area_end[v]);    // inside its own view's area
+    EXPECT_GT(g.width, 0.6 * 800);       // the strip takes at most 40 %
+    // The object reaches the geometry's right edge: a panel inside the viewport would cover it.
+    int solid_at_edge = 0;
+    for (int y = g.y; y < g.y + g.height; ++y) solid_at_edge += solidId(f.ids.at(g.x + g.width - 3, y));
+    if (v == 0) {
+      EXPECT_GT(solid_at_edge, 20);  // the dual view: points, not a filled body
+    }
+    int solid_under = 0;
+    for (int y = int(p.box.y0); y < int(p.box.y1); ++y)
+      for (int x = int(p.box.x0); x < int(p.box.x1); ++x) solid_under += solidId(f.ids.at(x, y));
+    EXPECT_EQ(solid_under, 0);
+    for (const TextItem& t : f.text) {
+      if (t.view != v) continue;
+      if (t.role == TextRole::Label) {
+        EXPECT_GE(t.box.x0, g.x) << describe(t);
+        EXPECT_LE(t.box.x1, g.x + g.width) << describe(t);
+        EXPECT_FALSE(t.box.overlaps(p.box)) << describe(t);
+      } else {
+        EXPECT_GE(t.box.x0, p.box.x0) << describe(t) << " outside its panel";
+        EXPECT_LE(t.box.x1, p.box.x1 + 0.5) << describe(t) << " outside its panel";
+      }
+    }
+  }
+  // The geometry viewports do not reach into the other view.
+  EXPECT_LE(f.views[0].viewport.x + f.views[0].viewport.width, 800);
+  EXPECT_GE(f.views[1].viewport.x, 800);
+}
+
+// The strip is sized for the panel: nothing in corner mode or without a panel; wider for a
+// longer legend; never over 40 % of the area.
+TEST(TextLayout, LegendStripFollowsThePanel) {
+  const Font& font = Font::standard();
+  Scene s;
+  OverlayLayoutOptions o;
+  o.legend = LegendMode::Margin;
+  EXPECT_EQ(legendStrip(s, font, o, 800), 0);
+  s.legend.push_back({{0, 0, 0, 1}, "face", LegendEntry::Shape::Swatch});
+  const float narrow = legendStrip(s, font, o, 800);
+  EXPECT_GT(narrow, font.width("face", o.text_px));
+  s.legend.push_back({{0, 0, 0, 1}, "a much longer legend entry than the first", LegendEntry::Shape::Swatch});
+  const float wide = legendStrip(s, font, o, 800);
+  EXPECT_GT(wide, narrow);
+  EXPECT_LE(wide, 0.4f * 800);
+  s.legend.back().text = std::string(400, 'x');
+  EXPECT_LE(legendStrip(s, font, o, 800), 0.4f * 800);
+  o.legend = LegendMode::Corner;
+  EXPECT_EQ(legendStrip(s, font, o, 800), 0);
+}
