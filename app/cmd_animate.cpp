@@ -2,6 +2,8 @@
 // [--frames N] [--fps F] [--roll-range FROM,TO] [snapshot options]`: renders headless (EGL)
 // through one context a list of snapshot states (app/animation_frames.h) into OUT/frame-0001.png
 // … and OUT/animation.webp, all written together or none. Same command → same bytes.
+// `dualgrasp animate LESSON.lesson -o OUT [--size WxH] [--fps F] [--hold S]`: the viewer plays
+// the lesson headless (viewer/lesson_frames.h) into the same outputs.
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -21,6 +23,8 @@
 #include "core/output_file.h"
 #include "render/animation.h"
 #include "render/image.h"
+#include "viewer/lesson.h"
+#include "viewer/lesson_frames.h"
 
 namespace dg::app {
 
@@ -63,6 +67,72 @@ void prepareFolder(const std::string& out) {
     throw Error(out, "cannot create the folder: " + (ec ? ec.message() : std::string("exists")));
 }
 
+std::string framePath(const std::string& out, size_t i) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "frame-%04zu.png", i + 1);
+  return (std::filesystem::path(out) / buf).string();
+}
+
+// `frames` (PNG bytes, in order) and the animation into `out`, all together or none.
+void writeAnimation(const std::string& out, std::vector<std::string> frames, const std::vector<std::uint8_t>& anim) {
+  prepareFolder(out);
+  std::vector<OutputFile> files;
+  for (size_t i = 0; i < frames.size(); ++i) checkOutputTarget(framePath(out, i));
+  const std::string webp_path = (std::filesystem::path(out) / "animation.webp").string();
+  checkOutputTarget(webp_path);
+  for (size_t i = 0; i < frames.size(); ++i) files.push_back({framePath(out, i), std::move(frames[i]), {}});
+  files.push_back({webp_path, std::string(anim.begin(), anim.end()), {}});
+  writeFilesTogether(files);
+}
+
+bool isLessonPath(const std::string& path) { return std::filesystem::path(path).extension() == ".lesson"; }
+
+// `animate LESSON`: the viewer plays it headless at --fps; each step's transition frames, then
+// --hold seconds of its own state. Options that set what a frame shows are the lesson's own.
+void animateLesson(const CLI::App& cmd, const std::string& lesson, const std::string& out, const SnapshotArgs& snap,
+                   double fps, double hold, const std::vector<std::string>& backends) {
+  for (const CLI::Option* o : cmd.get_options()) {
+    const std::string name = o->get_name();
+    if (o->count() == 0 || name == "MESH" || name == "--output" || name == "--size" || name == "--fps" ||
+        name == "--hold" || name == "--backend" || name == "--help")
+      continue;
+    throw Error(name, "does not apply to a lesson (its steps set what is shown; --size, --fps and --hold do)");
+  }
+  if (!(hold >= 0 && hold <= 60)) throw Error("--hold", "must lie in 0..60 seconds");
+  SnapshotArgs size_only;
+  size_only.size = cmd.get_option("--size")->count() > 0 ? snap.size : "1280x720";
+  const SnapshotState sized = resolveSnapshotArgs(size_only);  // --size's own check
+  render::AnimationOptions ao;
+  ao.frame_ms = int(std::lround(1000.0 / fps));
+  render::WebpAnimation webp(ao);
+  (void)viewer::readLesson(lesson);  // a bad lesson is refused ("FILE: line N: ...") before any frame
+  viewer::LessonFrameOptions lo;
+  lo.width = sized.options.width;
+  lo.height = sized.options.height;
+  lo.fps = fps;
+  lo.hold_s = hold;
+  lo.backends = backends;
+  lo.resolve_gripper = [](const std::string& gripper, const std::string& unit, double diagonal, std::string* note) {
+    return resolveGripper(GripperChoice{gripper, unit}, diagonal, note);
+  };
+  std::vector<std::string> pngs;
+  int steps = 0;
+  viewer::playLesson(lesson, lo, [&](const render::Image& image, int step, int repeat) {
+    const std::vector<std::uint8_t> png = render::encodePng(image);
+    for (int r = 0; r < repeat; ++r) {
+      if (pngs.size() >= size_t(kMaxFrames))
+        throw Error(lesson, "more than " + std::to_string(kMaxFrames) + " frames: lower --fps or --hold");
+      pngs.emplace_back(png.begin(), png.end());
+      webp.add(image);
+    }
+    steps = step + 1;
+  });
+  const size_t n = pngs.size();
+  writeAnimation(out, std::move(pngs), webp.finish());
+  std::cout << "wrote " << n << " frames of " << steps << " steps to " << out << " (frame-0001.png …, animation.webp, "
+            << lo.width << "x" << lo.height << ", " << ao.frame_ms << " ms a frame)\n";
+}
+
 }  // namespace
 
 void addAnimateCommand(CLI::App& root) {
@@ -74,11 +144,13 @@ void addAnimateCommand(CLI::App& root) {
     int frames = 36, threads = 0;
     double fps = 10;
     std::vector<std::string> backends{"egl"};
+    double hold = 2;
   };
   auto a = std::make_shared<Args>();
   CLI::App* cmd = root.add_subcommand(
       "animate", "Render an animation headless (EGL): a PNG sequence and one animated WebP");
-  cmd->add_option("MESH", a->snap.mesh, "Mesh file (OBJ, STL, PLY, OFF, glTF/glb)")->required();
+  cmd->add_option("MESH", a->snap.mesh, "Mesh file (OBJ, STL, PLY, OFF, glTF/glb), or a lesson (.lesson, docs/LESSONS.md)")
+      ->required();
   cmd->add_option("-o,--output", a->out,
                   "Folder (made when missing) for frame-0001.png … and animation.webp, all written together")
       ->required();
@@ -91,18 +163,24 @@ void addAnimateCommand(CLI::App& root) {
                   "shown); every frame is its own model");
   cmd->add_option("--orbit", a->orbit, "DEG: the camera turns by DEG of azimuth (360: a seamless loop)");
   cmd->add_option("--frames", a->frames, "Number of frames (1..3600)")->capture_default_str();
-  cmd->add_option("--fps", a->fps, "Frames per second of the animated file (0.1..100)")->capture_default_str();
+  cmd->add_option("--fps", a->fps, "Frames per second of the animated file (0.1..100); a lesson's transitions are drawn at it")
+      ->capture_default_str();
+  cmd->add_option("--hold", a->hold, "A lesson: seconds each step's own state shows after its transition (0..60; at least one frame)")
+      ->capture_default_str();
   cmd->add_option("--threads", a->threads, "Threads preparing the frames' scenes (0: up to 4)")->capture_default_str();
   cmd->add_option("--backend", a->backends, "Context backends to try in order (egl, glfw)")->delimiter(',');
   addSnapshotOptions(*cmd, a->snap);
   cmd->footer(
-      "Example: dualgrasp animate assets/fig1-offcentre-notch.obj --pair 0 --roll-sweep --frames 36 -o roll/");
-  cmd->callback([a] {
+      "Example: dualgrasp animate assets/fig1-offcentre-notch.obj --pair 0 --roll-sweep --frames 36 -o roll/\n"
+      "         dualgrasp animate assets/lessons/02-moving-the-origin.lesson --fps 10 --hold 2 -o origin/");
+  cmd->callback([a, cmd] {
+    if (!(a->fps >= 0.1 && a->fps <= 100)) throw Error("--fps", "must lie in 0.1..100");
+    if (isLessonPath(a->snap.mesh)) return animateLesson(*cmd, a->snap.mesh, a->out, a->snap, a->fps, a->hold, a->backends);
+    if (cmd->get_option("--hold")->count() > 0) throw Error("--hold", "applies to a lesson");
     const int sources = int(a->roll_sweep) + int(!a->origin_path.empty()) + int(a->orbit.has_value());
     if (sources != 1) throw Error("animate", "give one of --roll-sweep, --origin-path, --orbit");
     requireRange("--frames", a->frames, 1, kMaxFrames);
     requireRange("--threads", a->threads, 0, OptionLimits{}.max_threads);
-    if (!(a->fps >= 0.1 && a->fps <= 100)) throw Error("--fps", "must lie in 0.1..100");
     if (!a->roll_range.empty() && !a->roll_sweep) throw Error("--roll-range", "needs --roll-sweep");
     render::AnimationOptions ao;
     ao.frame_ms = int(std::lround(1000.0 / a->fps));
@@ -152,31 +230,23 @@ void addAnimateCommand(CLI::App& root) {
     }
 
     prepareFolder(a->out);
-    std::vector<OutputFile> files;
-    auto name = [&](size_t i) {
-      char buf[32];
-      std::snprintf(buf, sizeof buf, "frame-%04zu.png", i + 1);
-      return (std::filesystem::path(a->out) / buf).string();
-    };
-    for (size_t i = 0; i < frames.size(); ++i) checkOutputTarget(name(i));
-    const std::string webp_path = (std::filesystem::path(a->out) / "animation.webp").string();
-    checkOutputTarget(webp_path);
+    for (size_t i = 0; i < frames.size(); ++i) checkOutputTarget(framePath(a->out, i));
+    checkOutputTarget((std::filesystem::path(a->out) / "animation.webp").string());
+    std::vector<std::string> pngs;
     BatchOptions bo;
     bo.threads = a->threads;
     bo.backends = a->backends;
     BatchCallbacks cb;
-    cb.done = [&](size_t i, const PreparedSnapshot&, const render::Snapshot& snap) {
+    cb.done = [&](size_t, const PreparedSnapshot&, const render::Snapshot& snap) {
       const std::vector<std::uint8_t> png = render::encodePng(snap.frame.color);
-      files.push_back({name(i), std::string(png.begin(), png.end()), {}});
+      pngs.emplace_back(png.begin(), png.end());
       webp.add(snap.frame.color);
     };
     cb.failed = [&](size_t i, const std::string& message) {
       throw Error("frame " + std::to_string(i + 1) + " of " + std::to_string(frames.size()), message);
     };
     renderBatch(frames, bo, cb);
-    const std::vector<std::uint8_t> anim = webp.finish();
-    files.push_back({webp_path, std::string(anim.begin(), anim.end()), {}});
-    writeFilesTogether(files);
+    writeAnimation(a->out, std::move(pngs), webp.finish());
     std::cout << "wrote " << frames.size() << " frames to " << a->out << " (frame-0001.png …, animation.webp, "
               << base.options.width << "x" << base.options.height << ", " << ao.frame_ms << " ms a frame)\n";
   });

@@ -50,7 +50,7 @@ void Viewer::restoreLessonState(const LessonState& s) {
   setModel(s.model);  // drops the plan, the hover and the step; set again below
   if (title_ != s.title) {
     title_ = s.title;
-    glfwSetWindowTitle(window_, title_.c_str());
+    if (window_) glfwSetWindowTitle(window_, title_.c_str());
   }
   if (s.plan && s.plan_model == model_) {
     plan_ = s.plan;
@@ -134,8 +134,9 @@ void Viewer::lessonError(int line, const std::string& problem) {
   // runCommand's messages start with "line N: " already.
   const std::string at = "line " + std::to_string(line) + ": ";
   error_ = lesson_->path + ": " + (problem.rfind(at, 0) == 0 ? problem : at + problem);
-  // A script driving the lesson fails on it (the lesson tests: every step runs without error).
-  if (!script_.empty() && script_failure_.empty()) script_failure_ = error_;
+  // A script driving the lesson fails on it (the lesson tests: every step runs without error),
+  // and so does a lesson played headless (lesson_frames.cpp: no animation of a broken step).
+  if ((!script_.empty() || headless_) && script_failure_.empty()) script_failure_ = error_;
 }
 
 void Viewer::lessonPump() {
@@ -209,7 +210,7 @@ void Viewer::startTransition(const LessonState& from, int step) {
   const LessonState& to = lesson_states_[size_t(step)];
   Transition t;
   t.step = step;
-  t.start = glfwGetTime();
+  t.start = clockSeconds();
   t.seconds = seconds;
   t.rotation = render::withMode(from.rotation, to.rotation.mode);
   t.zoom = from.zoom;
@@ -229,7 +230,7 @@ void Viewer::startTransition(const LessonState& from, int step) {
 void Viewer::transitionFrame() {
   const Transition& t = *transition_;
   const LessonState& to = lesson_states_[size_t(t.step)];
-  const double u = std::clamp((glfwGetTime() - t.start) / t.seconds, 0.0, 1.0);
+  const double u = std::clamp((clockSeconds() - t.start) / t.seconds, 0.0, 1.0);
   if (u >= 1) {
     restoreLessonState(to);  // exactly the step's state, whatever the frames in between showed
     transition_.reset();
@@ -246,10 +247,12 @@ void Viewer::transitionFrame() {
   }
   if (t.from_origin) {
     // An origin on the way that is refused (a face plane too close) is skipped: the frame keeps
-    // the last model, and no error is shown for it.
-    const std::string shown_error = error_;
+    // the last model, and no error is shown for it (neither the banner nor the refusal line: a
+    // frame drawn at a fixed rate, lesson_frames.cpp, lands on a plane the path crosses).
+    const std::string shown_error = error_, shown_refusal = origin_message_;
     setDualizationOrigin(*t.from_origin + e * (to.model->frame.origin_in_file - *t.from_origin), nullptr);
     error_ = shown_error;
+    origin_message_ = shown_refusal;
   }
   rotation_ = r;
   for (size_t v = 0; v < 2; ++v) {

@@ -171,8 +171,8 @@ void Viewer::drawOriginHandle() {
   const ImVec2 c{float((*p)[0]), float((*p)[1])};
   const float rad = kHandleRadius * ui_scale_;
   const bool active = origin_drag_.has_value();
-  double mx, my;
-  glfwGetCursorPos(window_, &mx, &my);
+  double mx = -1e9, my = -1e9;  // headless: no cursor
+  if (window_) glfwGetCursorPos(window_, &mx, &my);
   const bool hot = active || (!ImGui::GetIO().WantCaptureMouse && nearOriginHandle(mx, my));
   const ImU32 ring = active ? IM_COL32(230, 120, 0, 255) : hot ? IM_COL32(240, 150, 30, 255) : IM_COL32(40, 40, 40, 220);
   dl->AddCircle(c, rad, IM_COL32(255, 255, 255, 200), 24, 4.0f * ui_scale_);

@@ -765,7 +765,8 @@ void Viewer::drawViewOverlays() {
     ImGui::End();
     ImGui::PopStyleColor();
   }
-  if ((!message_.empty() || planMatchesModel()) && !verdictShown()) {  // else the card's header line says it
+  // Not in presenter mode: the status line (load and planner times) is the panels', not the audience's.
+  if ((!message_.empty() || planMatchesModel()) && !verdictShown() && !presenter_) {  // else the card's header line says it
     const auto& r = views_[1].rect;
     ImGui::SetNextWindowPos(ImVec2(r[0] + r[2] - 8, r[1] + r[3] - 8), ImGuiCond_Always, ImVec2(1, 1));
     ImGui::SetNextWindowBgAlpha(0.0f);

@@ -78,30 +78,7 @@ void writeIds(const std::string& path, const render::IdImage& ids) {
 
 // ---- construction ---------------------------------------------------------------------------
 
-Viewer::Viewer(const ViewerOptions& o) : options_(o) {
-  settings_path_ = o.no_settings ? "" : (o.settings_file.empty() ? settingsPath() : o.settings_file);
-  std::vector<std::string> refused;  // settings the file holds out of range (ui_scale)
-  settings_ = loadSettings(settings_path_, &refused);
-  for (const std::string& r : refused) std::fprintf(stderr, "dualgrasp view: %s\n", r.c_str());
-  if (o.ui_scale > 0) settings_.ui_scale = std::clamp(o.ui_scale, kMinUiScale, kMaxUiScale);  // app/ refuses the rest
-  if (!o.palette.empty())
-    if (const auto pal = parsePalette(o.palette)) settings_.palette = *pal;
-  if (!o.gripper.empty()) settings_.gripper = o.gripper;
-  if (!o.unit.empty()) settings_.unit = o.unit;
-  if (o.width > 0) settings_.width = o.width;
-  if (o.height > 0) settings_.height = o.height;
-  if (!o.script.empty()) script_ = readScript(o.script);
-  std::optional<Lesson> lesson;  // parsed before the window opens: a bad file fails at once
-  if (!o.lesson.empty()) lesson = readLesson(o.lesson);
-
-  render::ContextOptions co;
-  co.backends = {"glfw"};
-  co.width = settings_.width;
-  co.height = settings_.height;
-  co.title = title_;
-  context_ = render::createContext(co);
-  window_ = static_cast<GLFWwindow*>(context_->window());
-  if (!window_) throw Error("view", "the window backend gave no window");
+void Viewer::installCallbacks() {
   glfwSetWindowUserPointer(window_, this);
   glfwSwapInterval(script_.empty() ? 1 : 0);
   // Installed before ImGui's, which chains to them. Every event counts: the loop sleeps in
@@ -126,6 +103,42 @@ Viewer::Viewer(const ViewerOptions& o) : options_(o) {
   glfwSetWindowSizeCallback(window_, [](GLFWwindow* w, int, int) { self(w)->onEvent(); });
   glfwSetFramebufferSizeCallback(window_, [](GLFWwindow* w, int, int) { self(w)->onEvent(); });
   glfwSetWindowRefreshCallback(window_, [](GLFWwindow* w) { self(w)->onEvent(); });
+}
+
+Viewer::Viewer(const ViewerOptions& o) : options_(o) {
+  settings_path_ = o.no_settings ? "" : (o.settings_file.empty() ? settingsPath() : o.settings_file);
+  std::vector<std::string> refused;  // settings the file holds out of range (ui_scale)
+  settings_ = loadSettings(settings_path_, &refused);
+  for (const std::string& r : refused) std::fprintf(stderr, "dualgrasp view: %s\n", r.c_str());
+  if (o.ui_scale > 0) settings_.ui_scale = std::clamp(o.ui_scale, kMinUiScale, kMaxUiScale);  // app/ refuses the rest
+  if (!o.palette.empty())
+    if (const auto pal = parsePalette(o.palette)) settings_.palette = *pal;
+  if (!o.gripper.empty()) settings_.gripper = o.gripper;
+  if (!o.unit.empty()) settings_.unit = o.unit;
+  if (o.width > 0) settings_.width = o.width;
+  if (o.height > 0) settings_.height = o.height;
+  if (!o.script.empty()) script_ = readScript(o.script);
+  std::optional<Lesson> lesson;  // parsed before the window opens: a bad file fails at once
+  if (!o.lesson.empty()) lesson = readLesson(o.lesson);
+
+  render::ContextOptions co;
+  co.backends = {"glfw"};
+  co.width = settings_.width;
+  co.height = settings_.height;
+  co.title = title_;
+  headless_ = o.headless;
+  if (headless_) {
+    // No window and no input (lesson_frames.cpp): frames of a fixed size on a headless context.
+    co.backends = o.headless_backends;
+    co.visible = false;
+    headless_w_ = o.headless_width, headless_h_ = o.headless_height;
+    script_.clear();
+  }
+  context_ = render::createContext(co);
+  window_ = static_cast<GLFWwindow*>(context_->window());
+  if (headless_) window_ = nullptr;
+  else if (!window_) throw Error("view", "the window backend gave no window");
+  if (window_) installCallbacks();
   renderer_ = std::make_unique<render::Renderer>();
   if (const GLubyte* r = glGetString(GL_RENDERER)) gl_renderer_ = reinterpret_cast<const char*>(r);
   software_gl_ = softwareRenderer(gl_renderer_);
@@ -136,8 +149,11 @@ Viewer::Viewer(const ViewerOptions& o) : options_(o) {
   io.IniFilename = nullptr;  // the layout is fixed; our own settings file persists the rest
   io.LogFilename = nullptr;
   float xs = 1, ys = 1;
-  glfwGetWindowContentScale(window_, &xs, &ys);
-  ui_scale_ = std::clamp(std::max(xs, ys), 1.0f, 4.0f) * settings_.ui_scale;
+  if (window_) glfwGetWindowContentScale(window_, &xs, &ys);
+  // Headless, the frame's height stands for the content scale: a frame is laid out as at
+  // 1920×1080 (presenter mode's design size), scaled to its height.
+  if (headless_) xs = ys = float(headless_h_) / 1080.0f;
+  ui_scale_ = std::clamp(std::max(xs, ys), headless_ ? 0.25f : 1.0f, 4.0f) * settings_.ui_scale;
   const char* font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
   if (fs::exists(font)) {
     io.Fonts->AddFontFromFileTTF(font, 15.0f * ui_scale_);
@@ -146,7 +162,7 @@ Viewer::Viewer(const ViewerOptions& o) : options_(o) {
     io.FontGlobalScale = ui_scale_;
   }
   setScheme(settings_.palette);
-  if (!ImGui_ImplGlfw_InitForOpenGL(window_, true) || !ImGui_ImplOpenGL3_Init("#version 330 core"))
+  if ((window_ && !ImGui_ImplGlfw_InitForOpenGL(window_, true)) || !ImGui_ImplOpenGL3_Init("#version 330 core"))
     throw Error("view", "the ImGui GLFW/OpenGL3 backends failed to start");
   imgui_ready_ = true;
 
@@ -172,7 +188,7 @@ Viewer::~Viewer() {
   job_.cancel();
   if (imgui_ready_) {
     ImGui_ImplOpenGL3_Shutdown();
-    ImGui_ImplGlfw_Shutdown();
+    if (window_) ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();
   }
   for (int v = 0; v < 2; ++v) views_[v].gpu.reset(), views_[v].lit_gpu.reset();
@@ -227,7 +243,7 @@ void Viewer::pollLoad() {
   message_ = "opened " + name + b;
   // The file name first, so a taskbar or a screenshot of several windows tells them apart.
   title_ = name + " - DualGrasp viewer";
-  glfwSetWindowTitle(window_, title_.c_str());
+  if (window_) glfwSetWindowTitle(window_, title_.c_str());
   if (!precision.empty()) message_ += "; note: " + precision;
 }
 
@@ -508,9 +524,11 @@ void Viewer::setPresenter(bool on) {
   if (on == presenter_) return;
   presenter_ = on;
   // Full screen on the primary monitor at its own video mode; back to the window as it was.
-  GLFWmonitor* monitor = glfwGetPrimaryMonitor();
+  GLFWmonitor* monitor = window_ ? glfwGetPrimaryMonitor() : nullptr;
   const GLFWvidmode* mode = monitor ? glfwGetVideoMode(monitor) : nullptr;
-  if (on) {
+  if (!window_) {
+    // Headless: the frame's size stays (lesson_frames.cpp).
+  } else if (on) {
     glfwGetWindowPos(window_, &windowed_[0], &windowed_[1]);
     glfwGetWindowSize(window_, &windowed_[2], &windowed_[3]);
     if (mode) glfwSetWindowMonitor(window_, monitor, 0, 0, mode->width, mode->height, mode->refreshRate);
@@ -863,7 +881,8 @@ std::vector<double> Viewer::viewKey() const {
 }
 
 void Viewer::renderFrame() {
-  const bool capture = !screenshot_path_.empty() && screenshot_wait_ == 0;
+  // Headless, every frame is read back with its panels (frame_.color: lesson_frames.cpp).
+  const bool capture = headless_ || (!screenshot_path_.empty() && screenshot_wait_ == 0);
   if (screenshot_wait_ > 0) --screenshot_wait_;
   std::vector<double> key = viewKey();
   if (key != last_key_) view_dirty_ = true;
@@ -918,6 +937,7 @@ void Viewer::renderFrame() {
     if (software_gl_) glFinish();
     last_render_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   }
+  if (headless_) return;  // no window to present to
   renderer_->present(fb_w_, fb_h_);
   if (!ui_in_resolved_) {
     glViewport(0, 0, fb_w_, fb_h_);
@@ -1001,7 +1021,31 @@ void Viewer::benchFinish() {
   bench_.reset();
 }
 
+void Viewer::composeFrame(int ww, int wh, bool draw) {
+  ImGui::NewFrame();
+  if (menu_h_ == 0) menu_h_ = ImGui::GetFrameHeight();
+  layout(ww, wh);
+  if (window_) {
+    handleKeys();
+    handleMouse();
+  }
+  table_hover_ = {};
+  drawUi();
+  ImGui::Render();
+
+  if (pose_dirty_) updatePose();
+  const Link want = forced_hover_ ? *forced_hover_ : !table_hover_.empty() ? table_hover_ : view_hover_;
+  shown_ = want;
+  if (scenes_dirty_) rebuildScenes();
+  std::vector<Link> lit;
+  for (const Link& l : {shown_, selected_})
+    if (!l.empty() && std::find(lit.begin(), lit.end(), l) == lit.end()) lit.push_back(l);
+  applyHighlight(lit);
+  if (draw) renderFrame();
+}
+
 int Viewer::run() {
+  if (headless_) throw Error("view", "a headless viewer plays lessons (playLessonFrames), it has no window to run");
   using clock = std::chrono::steady_clock;
   auto last = clock::now();
   while (!quit_ && !glfwWindowShouldClose(window_)) {
@@ -1049,24 +1093,7 @@ int Viewer::run() {
     if (bench_) benchStep();
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
-    ImGui::NewFrame();
-    if (menu_h_ == 0) menu_h_ = ImGui::GetFrameHeight();
-    layout(ww, wh);
-    handleKeys();
-    handleMouse();
-    table_hover_ = {};
-    drawUi();
-    ImGui::Render();
-
-    if (pose_dirty_) updatePose();
-    const Link want = forced_hover_ ? *forced_hover_ : !table_hover_.empty() ? table_hover_ : view_hover_;
-    shown_ = want;
-    if (scenes_dirty_) rebuildScenes();
-    std::vector<Link> lit;
-    for (const Link& l : {shown_, selected_})
-      if (!l.empty() && std::find(lit.begin(), lit.end(), l) == lit.end()) lit.push_back(l);
-    applyHighlight(lit);
-    renderFrame();
+    composeFrame(ww, wh, true);
     ++frames_;
     const double work_ms = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
     frame_ms_ = frame_ms_ == 0 ? work_ms : 0.9 * frame_ms_ + 0.1 * work_ms;

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "viewer/lesson.h"
+#include "viewer/lesson_frames.h"
 #include "viewer/loader.h"
 #include "viewer/planner_job.h"
 #include "viewer/script.h"
@@ -54,6 +55,11 @@ struct ViewerOptions {
   std::function<std::vector<std::string>(const DualModel& m, const GripperParams& g,
                                          const std::string& unit, const PlanCounts& c)>
       no_grasp_hints;
+  // No window (viewer/lesson_frames.h): a headless context (these backends) and frames of
+  // headless_width × headless_height, the clock advanced a frame at a time by playLesson.
+  bool headless = false;
+  int headless_width = 0, headless_height = 0;
+  std::vector<std::string> headless_backends = {"egl"};
 };
 
 // Opens the window and runs until it is closed (or the script ends). Returns the exit status:
@@ -91,8 +97,12 @@ public:
   // the previous origin then stays. The origin panel, the script and lesson command `origin`
   // and the lesson transitions all go through it.
   bool setDualizationOrigin(std::optional<Vec3> origin_in_file, std::string* why);
+  // Headless only (lesson_frames.cpp): plays the open lesson's steps in order at `fps`, handing
+  // each frame to `sink` (viewer/lesson_frames.h).
+  void playLessonFrames(double fps, double hold_s, const LessonFrameSink& sink);
 
 private:
+  void installCallbacks();  // the window's input and event callbacks (viewer.cpp)
   // ---- model, gripper, planner (viewer.cpp)
   // Starts loading `path` in the background (superseding a pending load); pollLoad swaps the
   // model in when it is done, or shows the error and keeps the previous model.
@@ -143,6 +153,12 @@ private:
   void onKeyPress(int key, bool repeat, int mods);  // one key press (or auto-repeat) outside a text field
   std::vector<double> viewKey() const;
   void renderFrame();
+  // One frame after the platform backend's NewFrame: the panels laid out and built, the pose,
+  // scenes and highlight brought up to date, and (when `draw`) the views and panels rendered.
+  // The window's loop and the headless player both go through it.
+  void composeFrame(int win_w, int win_h, bool draw);
+  double clockSeconds() const;  // glfwGetTime, or the headless clock (frames / fps)
+  const render::Image& headlessFrame();  // three passes (auto-sized panels settle), the last drawn
   void takeScreenshot(const std::string& path);
   void benchStep();
   void benchFinish();
@@ -446,6 +462,12 @@ private:
   // The caption as laid out in the last frame, window coordinates (script `print-lesson`).
   std::array<float, 4> caption_box_{}, caption_text_{};
   float lesson_bar_h_ = 0;  // the lesson bar's height in the last frame (the views end above it)
+
+  // Headless (lesson_frames.cpp): no window; frames of this size, the clock in frames.
+  bool headless_ = false;
+  int headless_w_ = 0, headless_h_ = 0;
+  long long clock_frames_ = 0;
+  double clock_fps_ = 10;
 
   // Presenter mode.
   bool presenter_ = false;

@@ -5,12 +5,12 @@
 // the same command gives the same bytes twice.
 #include <gtest/gtest.h>
 #include <stb_image.h>
-#include <webp/demux.h>
 
 #include <filesystem>
 #include <regex>
 #include <vector>
 
+#include "app/animation_output.h"
 #include "app/cli_runner.h"
 
 namespace dg::test {
@@ -19,45 +19,6 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::string kFig1 = kAssets + "fig1-offcentre-notch.obj";
-
-struct Decoded {
-  int width = 0, height = 0, frames = 0, loops = -1;
-  std::vector<std::vector<uint8_t>> rgba;  // each frame, whole canvas
-};
-
-Decoded decodeWebp(const std::string& bytes) {
-  Decoded d;
-  WebPData data{reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()};
-  WebPAnimDecoderOptions o;
-  if (!WebPAnimDecoderOptionsInit(&o)) return d;
-  o.color_mode = MODE_RGBA;
-  o.use_threads = 0;
-  WebPAnimDecoder* dec = WebPAnimDecoderNew(&data, &o);
-  if (!dec) return d;
-  WebPAnimInfo info;
-  if (WebPAnimDecoderGetInfo(dec, &info)) {
-    d.width = int(info.canvas_width), d.height = int(info.canvas_height);
-    d.frames = int(info.frame_count), d.loops = int(info.loop_count);
-    while (WebPAnimDecoderHasMoreFrames(dec)) {
-      uint8_t* buf = nullptr;
-      int ts = 0;
-      if (!WebPAnimDecoderGetNext(dec, &buf, &ts)) break;
-      d.rgba.emplace_back(buf, buf + size_t(d.width) * d.height * 4);
-    }
-  }
-  WebPAnimDecoderDelete(dec);
-  return d;
-}
-
-// The frame-*.png files of a folder, sorted.
-std::vector<fs::path> framePngs(const fs::path& dir) {
-  std::vector<fs::path> out;
-  static const std::regex re(R"(frame-\d{4}\.png)");
-  for (const auto& e : fs::directory_iterator(dir))
-    if (std::regex_match(e.path().filename().string(), re)) out.push_back(e.path());
-  std::sort(out.begin(), out.end());
-  return out;
-}
 
 TEST(Animate, OrbitDecodesToTheFramesAskedForEachEqualToItsPng) {
   TempDir dir;
