@@ -17,15 +17,6 @@
 
 namespace dg::viewer {
 
-int transitionFrames(double animate_s, double fps) {
-  // Frame k shows the transition at k/fps seconds for as long as k/fps < animate_s (the rule of
-  // transitionFrame, which ends the transition at u = 1), so ceil(animate_s·fps) of them.
-  if (!(animate_s > 0)) return 0;
-  int k = 0;
-  while (double(k) / fps / animate_s < 1) ++k;  // the same floating-point test the viewer makes
-  return k;
-}
-
 int holdFrames(double hold_s, double fps) { return std::max(1, int(std::lround(hold_s * fps))); }
 
 double Viewer::clockSeconds() const {

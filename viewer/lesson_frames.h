@@ -30,9 +30,9 @@ struct LessonFrameOptions {
 // image shown repeat times; a transition frame has repeat 1).
 using LessonFrameSink = std::function<void(const render::Image& image, int step, int repeat)>;
 
-// How many frames a step of `animate_s` seconds gets: ceil(animate_s·fps) transition frames
-// (the first at the transition's start, none for a cut) and then holdFrames of its own state.
-int transitionFrames(double animate_s, double fps);
+// The frames of a step: its transition's (Viewer::transitionFrame draws frame k at k/fps
+// seconds into it while that is short of its `animate` seconds: ceil(animate·fps) of them, the
+// first at its start, none for a cut), then holdFrames equal frames of its own state.
 int holdFrames(double hold_s, double fps);  // max(1, round(hold_s·fps))
 
 // Reads the lesson (dg::Error "FILE: line N: ..." for a bad one, before any frame), plays every

@@ -253,6 +253,9 @@ void Viewer::transitionFrame() {
     setDualizationOrigin(*t.from_origin + e * (to.model->frame.origin_in_file - *t.from_origin), nullptr);
     error_ = shown_error;
     origin_message_ = shown_refusal;
+    // Each frame's views are fitted to its own model (a drag keeps one fit): the step's own
+    // fit, restored at the end, is then where the frames were going, with no jump to it.
+    radius_valid_ = false;
   }
   rotation_ = r;
   for (size_t v = 0; v < 2; ++v) {

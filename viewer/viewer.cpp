@@ -78,33 +78,6 @@ void writeIds(const std::string& path, const render::IdImage& ids) {
 
 // ---- construction ---------------------------------------------------------------------------
 
-void Viewer::installCallbacks() {
-  glfwSetWindowUserPointer(window_, this);
-  glfwSwapInterval(script_.empty() ? 1 : 0);
-  // Installed before ImGui's, which chains to them. Every event counts: the loop sleeps in
-  // glfwWaitEventsTimeout and draws only after one (or while something animates).
-  glfwSetScrollCallback(window_, [](GLFWwindow* w, double, double dy) {
-    self(w)->onEvent();
-    self(w)->onScroll(dy);
-  });
-  glfwSetDropCallback(window_, [](GLFWwindow* w, int n, const char** paths) {
-    self(w)->onEvent();
-    if (n > 0) self(w)->onDrop(paths[0]);
-  });
-  glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double, double) { self(w)->onEvent(); });
-  glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int, int, int) { self(w)->onEvent(); });
-  glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int mods) {
-    self(w)->onEvent();
-    self(w)->onKey(key, action, mods);
-  });
-  glfwSetCharCallback(window_, [](GLFWwindow* w, unsigned) { self(w)->onEvent(); });
-  glfwSetWindowFocusCallback(window_, [](GLFWwindow* w, int) { self(w)->onEvent(); });
-  glfwSetCursorEnterCallback(window_, [](GLFWwindow* w, int) { self(w)->onEvent(); });
-  glfwSetWindowSizeCallback(window_, [](GLFWwindow* w, int, int) { self(w)->onEvent(); });
-  glfwSetFramebufferSizeCallback(window_, [](GLFWwindow* w, int, int) { self(w)->onEvent(); });
-  glfwSetWindowRefreshCallback(window_, [](GLFWwindow* w) { self(w)->onEvent(); });
-}
-
 Viewer::Viewer(const ViewerOptions& o) : options_(o) {
   settings_path_ = o.no_settings ? "" : (o.settings_file.empty() ? settingsPath() : o.settings_file);
   std::vector<std::string> refused;  // settings the file holds out of range (ui_scale)
@@ -182,6 +155,33 @@ Viewer::Viewer(const ViewerOptions& o) : options_(o) {
   if (lesson) openLesson(std::move(*lesson));
   if (!refused.empty()) error_ = refused.front();
   if (o.presenter) setPresenter(true);
+}
+
+void Viewer::installCallbacks() {
+  glfwSetWindowUserPointer(window_, this);
+  glfwSwapInterval(script_.empty() ? 1 : 0);
+  // Installed before ImGui's, which chains to them. Every event counts: the loop sleeps in
+  // glfwWaitEventsTimeout and draws only after one (or while something animates).
+  glfwSetScrollCallback(window_, [](GLFWwindow* w, double, double dy) {
+    self(w)->onEvent();
+    self(w)->onScroll(dy);
+  });
+  glfwSetDropCallback(window_, [](GLFWwindow* w, int n, const char** paths) {
+    self(w)->onEvent();
+    if (n > 0) self(w)->onDrop(paths[0]);
+  });
+  glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double, double) { self(w)->onEvent(); });
+  glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int, int, int) { self(w)->onEvent(); });
+  glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int mods) {
+    self(w)->onEvent();
+    self(w)->onKey(key, action, mods);
+  });
+  glfwSetCharCallback(window_, [](GLFWwindow* w, unsigned) { self(w)->onEvent(); });
+  glfwSetWindowFocusCallback(window_, [](GLFWwindow* w, int) { self(w)->onEvent(); });
+  glfwSetCursorEnterCallback(window_, [](GLFWwindow* w, int) { self(w)->onEvent(); });
+  glfwSetWindowSizeCallback(window_, [](GLFWwindow* w, int, int) { self(w)->onEvent(); });
+  glfwSetFramebufferSizeCallback(window_, [](GLFWwindow* w, int, int) { self(w)->onEvent(); });
+  glfwSetWindowRefreshCallback(window_, [](GLFWwindow* w) { self(w)->onEvent(); });
 }
 
 Viewer::~Viewer() {
