@@ -23,7 +23,6 @@
 #include "core/output_file.h"
 #include "render/animation.h"
 #include "render/image.h"
-#include "viewer/lesson.h"
 #include "viewer/lesson_frames.h"
 
 namespace dg::app {
@@ -105,7 +104,6 @@ void animateLesson(const CLI::App& cmd, const std::string& lesson, const std::st
   render::AnimationOptions ao;
   ao.frame_ms = int(std::lround(1000.0 / fps));
   render::WebpAnimation webp(ao);
-  (void)viewer::readLesson(lesson);  // a bad lesson is refused ("FILE: line N: ...") before any frame
   viewer::LessonFrameOptions lo;
   lo.width = sized.options.width;
   lo.height = sized.options.height;
