@@ -765,7 +765,9 @@ void Viewer::drawViewOverlays() {
     ImGui::End();
     ImGui::PopStyleColor();
   }
-  const bool status_shown = (!message_.empty() || planMatchesModel()) && !verdictShown();  // else the card's header says it
+  // Not in presenter mode: the status line (load and planner times) is the panels', not the
+  // audience's; else the card's header says it.
+  const bool status_shown = (!message_.empty() || planMatchesModel()) && !verdictShown() && !presenter_;
   if (status_shown) {
     const auto& r = views_[1].rect;
     ImGui::SetNextWindowPos(ImVec2(r[0] + r[2] - 8, r[1] + r[3] - 8), ImGuiCond_Always, ImVec2(1, 1));

@@ -99,9 +99,65 @@ Viewer::Viewer(const ViewerOptions& o) : options_(o) {
   co.width = settings_.width;
   co.height = settings_.height;
   co.title = title_;
+  headless_ = o.headless;
+  if (headless_) {
+    // No window and no input (lesson_frames.cpp): frames of a fixed size on a headless context.
+    co.backends = o.headless_backends;
+    co.visible = false;
+    headless_w_ = o.headless_width, headless_h_ = o.headless_height;
+    script_.clear();
+  }
   context_ = render::createContext(co);
   window_ = static_cast<GLFWwindow*>(context_->window());
-  if (!window_) throw Error("view", "the window backend gave no window");
+  if (headless_) window_ = nullptr;
+  else if (!window_) throw Error("view", "the window backend gave no window");
+  if (window_) installCallbacks();
+  renderer_ = std::make_unique<render::Renderer>();
+  if (const GLubyte* r = glGetString(GL_RENDERER)) gl_renderer_ = reinterpret_cast<const char*>(r);
+  software_gl_ = softwareRenderer(gl_renderer_);
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;  // the layout is fixed; our own settings file persists the rest
+  io.LogFilename = nullptr;
+  float xs = 1, ys = 1;
+  if (window_) glfwGetWindowContentScale(window_, &xs, &ys);
+  // Headless, the frame's height stands for the content scale: a frame is laid out as at
+  // 1920×1080 (presenter mode's design size), scaled to its height.
+  if (headless_) xs = ys = float(headless_h_) / 1080.0f;
+  ui_scale_ = std::clamp(std::max(xs, ys), headless_ ? 0.25f : 1.0f, 4.0f) * settings_.ui_scale;
+  const char* font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+  if (fs::exists(font)) {
+    io.Fonts->AddFontFromFileTTF(font, 15.0f * ui_scale_);
+    font_large_ = io.Fonts->AddFontFromFileTTF(font, 36.0f * ui_scale_);  // presenter mode
+  } else {
+    io.FontGlobalScale = ui_scale_;
+  }
+  setScheme(settings_.palette);
+  if ((window_ && !ImGui_ImplGlfw_InitForOpenGL(window_, true)) || !ImGui_ImplOpenGL3_Init("#version 330 core"))
+    throw Error("view", "the ImGui GLFW/OpenGL3 backends failed to start");
+  imgui_ready_ = true;
+
+  resolveGripperChoice();
+  planner_options_.rolls = settings_.rolls;
+  planner_options_.points_per_pair = settings_.points_per_pair;
+  planner_options_.validity.pad_fraction = settings_.pad_fraction;
+  rotation_ = render::withMode(render::Rotation{}, settings_.rotation_mode);
+  if (!o.file.empty()) {
+    openFile(o.file);
+    // A script starts once the FILE given beside it is in (as when it loaded synchronously); a
+    // failure to load it only shows, as without a script.
+    wait_load_ = !script_.empty();
+    load_may_fail_ = true;
+    load_line_ = 0;
+  }
+  if (lesson) openLesson(std::move(*lesson));
+  if (!refused.empty()) error_ = refused.front();
+  if (o.presenter) setPresenter(true);
+}
+
+void Viewer::installCallbacks() {
   glfwSetWindowUserPointer(window_, this);
   glfwSwapInterval(script_.empty() ? 1 : 0);
   // Installed before ImGui's, which chains to them. Every event counts: the loop sleeps in
@@ -126,53 +182,13 @@ Viewer::Viewer(const ViewerOptions& o) : options_(o) {
   glfwSetWindowSizeCallback(window_, [](GLFWwindow* w, int, int) { self(w)->onEvent(); });
   glfwSetFramebufferSizeCallback(window_, [](GLFWwindow* w, int, int) { self(w)->onEvent(); });
   glfwSetWindowRefreshCallback(window_, [](GLFWwindow* w) { self(w)->onEvent(); });
-  renderer_ = std::make_unique<render::Renderer>();
-  if (const GLubyte* r = glGetString(GL_RENDERER)) gl_renderer_ = reinterpret_cast<const char*>(r);
-  software_gl_ = softwareRenderer(gl_renderer_);
-
-  IMGUI_CHECKVERSION();
-  ImGui::CreateContext();
-  ImGuiIO& io = ImGui::GetIO();
-  io.IniFilename = nullptr;  // the layout is fixed; our own settings file persists the rest
-  io.LogFilename = nullptr;
-  float xs = 1, ys = 1;
-  glfwGetWindowContentScale(window_, &xs, &ys);
-  ui_scale_ = std::clamp(std::max(xs, ys), 1.0f, 4.0f) * settings_.ui_scale;
-  const char* font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
-  if (fs::exists(font)) {
-    io.Fonts->AddFontFromFileTTF(font, 15.0f * ui_scale_);
-    font_large_ = io.Fonts->AddFontFromFileTTF(font, 36.0f * ui_scale_);  // presenter mode
-  } else {
-    io.FontGlobalScale = ui_scale_;
-  }
-  setScheme(settings_.palette);
-  if (!ImGui_ImplGlfw_InitForOpenGL(window_, true) || !ImGui_ImplOpenGL3_Init("#version 330 core"))
-    throw Error("view", "the ImGui GLFW/OpenGL3 backends failed to start");
-  imgui_ready_ = true;
-
-  resolveGripperChoice();
-  planner_options_.rolls = settings_.rolls;
-  planner_options_.points_per_pair = settings_.points_per_pair;
-  planner_options_.validity.pad_fraction = settings_.pad_fraction;
-  rotation_ = render::withMode(render::Rotation{}, settings_.rotation_mode);
-  if (!o.file.empty()) {
-    openFile(o.file);
-    // A script starts once the FILE given beside it is in (as when it loaded synchronously); a
-    // failure to load it only shows, as without a script.
-    wait_load_ = !script_.empty();
-    load_may_fail_ = true;
-    load_line_ = 0;
-  }
-  if (lesson) openLesson(std::move(*lesson));
-  if (!refused.empty()) error_ = refused.front();
-  if (o.presenter) setPresenter(true);
 }
 
 Viewer::~Viewer() {
   job_.cancel();
   if (imgui_ready_) {
     ImGui_ImplOpenGL3_Shutdown();
-    ImGui_ImplGlfw_Shutdown();
+    if (window_) ImGui_ImplGlfw_Shutdown();
     ImGui::DestroyContext();
   }
   for (int v = 0; v < 2; ++v) views_[v].gpu.reset(), views_[v].lit_gpu.reset();
@@ -227,7 +243,7 @@ void Viewer::pollLoad() {
   message_ = "opened " + name + b;
   // The file name first, so a taskbar or a screenshot of several windows tells them apart.
   title_ = name + " - DualGrasp viewer";
-  glfwSetWindowTitle(window_, title_.c_str());
+  if (window_) glfwSetWindowTitle(window_, title_.c_str());
   if (!precision.empty()) message_ += "; note: " + precision;
 }
 
@@ -509,9 +525,11 @@ void Viewer::setPresenter(bool on) {
   if (on == presenter_) return;
   presenter_ = on;
   // Full screen on the primary monitor at its own video mode; back to the window as it was.
-  GLFWmonitor* monitor = glfwGetPrimaryMonitor();
+  GLFWmonitor* monitor = window_ ? glfwGetPrimaryMonitor() : nullptr;
   const GLFWvidmode* mode = monitor ? glfwGetVideoMode(monitor) : nullptr;
-  if (on) {
+  if (!window_) {
+    // Headless: the frame's size stays (lesson_frames.cpp).
+  } else if (on) {
     glfwGetWindowPos(window_, &windowed_[0], &windowed_[1]);
     glfwGetWindowSize(window_, &windowed_[2], &windowed_[3]);
     if (mode) glfwSetWindowMonitor(window_, monitor, 0, 0, mode->width, mode->height, mode->refreshRate);
@@ -898,7 +916,8 @@ std::vector<double> Viewer::viewKey() const {
 }
 
 void Viewer::renderFrame() {
-  const bool capture = !screenshot_path_.empty() && screenshot_wait_ == 0;
+  // Headless, every frame is read back with its panels (frame_.color: lesson_frames.cpp).
+  const bool capture = headless_ || (!screenshot_path_.empty() && screenshot_wait_ == 0);
   if (screenshot_wait_ > 0) --screenshot_wait_;
   std::vector<double> key = viewKey();
   if (key != last_key_) view_dirty_ = true;
@@ -953,6 +972,7 @@ void Viewer::renderFrame() {
     if (software_gl_) glFinish();
     last_render_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   }
+  if (headless_) return;  // no window to present to
   renderer_->present(fb_w_, fb_h_);
   if (!ui_in_resolved_) {
     glViewport(0, 0, fb_w_, fb_h_);
@@ -1036,7 +1056,31 @@ void Viewer::benchFinish() {
   bench_.reset();
 }
 
+void Viewer::composeFrame(int ww, int wh, bool draw) {
+  ImGui::NewFrame();
+  if (menu_h_ == 0) menu_h_ = ImGui::GetFrameHeight();
+  layout(ww, wh);
+  if (window_) {
+    handleKeys();
+    handleMouse();
+  }
+  table_hover_ = {};
+  drawUi();
+  ImGui::Render();
+
+  if (pose_dirty_) updatePose();
+  const Link want = forced_hover_ ? *forced_hover_ : !table_hover_.empty() ? table_hover_ : view_hover_;
+  shown_ = want;
+  if (scenes_dirty_) rebuildScenes();
+  std::vector<Link> lit;
+  for (const Link& l : {shown_, selected_})
+    if (!l.empty() && std::find(lit.begin(), lit.end(), l) == lit.end()) lit.push_back(l);
+  applyHighlight(lit);
+  if (draw) renderFrame();
+}
+
 int Viewer::run() {
+  if (headless_) throw Error("view", "a headless viewer plays lessons (playLessonFrames), it has no window to run");
   using clock = std::chrono::steady_clock;
   auto last = clock::now();
   while (!quit_ && !glfwWindowShouldClose(window_)) {
@@ -1084,24 +1128,7 @@ int Viewer::run() {
     if (bench_) benchStep();
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
-    ImGui::NewFrame();
-    if (menu_h_ == 0) menu_h_ = ImGui::GetFrameHeight();
-    layout(ww, wh);
-    handleKeys();
-    handleMouse();
-    table_hover_ = {};
-    drawUi();
-    ImGui::Render();
-
-    if (pose_dirty_) updatePose();
-    const Link want = forced_hover_ ? *forced_hover_ : !table_hover_.empty() ? table_hover_ : view_hover_;
-    shown_ = want;
-    if (scenes_dirty_) rebuildScenes();
-    std::vector<Link> lit;
-    for (const Link& l : {shown_, selected_})
-      if (!l.empty() && std::find(lit.begin(), lit.end(), l) == lit.end()) lit.push_back(l);
-    applyHighlight(lit);
-    renderFrame();
+    composeFrame(ww, wh, true);
     ++frames_;
     const double work_ms = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
     frame_ms_ = frame_ms_ == 0 ? work_ms : 0.9 * frame_ms_ + 0.1 * work_ms;
