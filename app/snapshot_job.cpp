@@ -16,6 +16,7 @@
 #include "core/error.h"
 #include "core/feature_names.h"
 #include "core/mesh.h"
+#include "core/polygon.h"
 #include "core/output_file.h"
 #include "render/plan_overlay.h"
 
@@ -224,6 +225,7 @@ SnapshotState resolveSnapshotArgs(const SnapshotArgs& a) {
   o.real.table = o.dual.table = !a.no_table;
   o.dual.compress = !a.no_compress;
   o.orthographic = a.ortho;
+  if (isPolygonFile(a.mesh)) render::usePlaneView(o);  // the 2-D mode: the plane seen from above
   if (a.legend == "corner") o.frame.legend = render::LegendMode::Corner;
   else if (a.legend == "none") o.frame.legend = render::LegendMode::None;
   else throw Error("--legend", "unknown placement '" + a.legend + "' (use corner or none)");

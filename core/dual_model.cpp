@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "core/dual_model_steps.h"
 #include "core/feature_names.h"
+#include "core/polygon.h"
 
 namespace dg {
 
@@ -198,6 +199,9 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
                                      " is not on the convex hull, so the object cannot rest on it" +
                                      roundingHint(options.tolerances, tol, model.precision));
     }
+  } else if (isPolygonFile(loaded.source)) {
+    rest = polygonRestFacet(hull_file);  // a polygon rests on an edge, its file axes kept (core/polygon.h)
+    if (rest < 0) rest = stableRestFacet(hull_file, centroid, off_tol);
   } else {
     rest = stableRestFacet(hull_file, centroid, off_tol);
   }

@@ -9,12 +9,11 @@
 
 #include "core/dual_model.h"
 #include "core/error.h"
+#include "core/polygon.h"
 
 namespace dg {
 
-namespace {
-
-bool validName(const std::string& n) {
+bool validFeatureName(const std::string& n) {
   if (n.empty() || n.size() > 32) return false;
   for (char c : n)
     if (c == ',' || c == '+' || c == '-' || c == '#' || static_cast<unsigned char>(c) <= ' ') return false;
@@ -22,6 +21,8 @@ bool validName(const std::string& n) {
   static const std::regex id(R"(^[fve]?\d+$)");
   return !std::regex_match(n, id);
 }
+
+namespace {
 
 bool parseDouble(const std::string& s, double& v) {
   const char* end = s.data() + s.size();
@@ -44,6 +45,7 @@ FeatureNames readFeatureNames(const std::string& path) {
   if (dot == std::string::npos) return out;
   std::string ext = path.substr(dot + 1);
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  if (ext == "poly") return polygonFeatureNames(readPolygon(path));
   if (ext != "obj") return out;
   std::ifstream in(path);
   if (!in) return out;
@@ -66,7 +68,7 @@ FeatureNames readFeatureNames(const std::string& path) {
   if (!groups && vertex_names.empty()) return out;
   std::set<std::string> seen;
   for (const auto& n : vertex_names) {
-    if (!validName(n)) throw Error(path, "vertex name '" + n + "' is not a single name (no ',', '+', '-', not an id)");
+    if (!validFeatureName(n)) throw Error(path, "vertex name '" + n + "' is not a single name (no ',', '+', '-', not an id)");
     if (!seen.insert(n).second) throw Error(path, "vertex name '" + n + "' given twice");
   }
   in.clear();
@@ -104,7 +106,7 @@ FeatureNames readFeatureNames(const std::string& path) {
         if (ok) c += v[size_t(idx - 1)] / 3.0;
       }
       if (!ok) continue;  // the mesh reader reports bad indices
-      if (!validName(group)) throw Error(path, "line " + std::to_string(line_no) + ": face name '" + group + "' is not a single name (no ',', '+', '-', not an id)");
+      if (!validFeatureName(group)) throw Error(path, "line " + std::to_string(line_no) + ": face name '" + group + "' is not a single name (no ',', '+', '-', not an id)");
       if (seen.count(group)) throw Error(path, "face name '" + group + "' given twice");
       seen.insert(group);
       done.insert(group);

@@ -23,7 +23,12 @@ struct FeatureNames {
   bool empty() const { return faces.empty() && vertices.empty(); }
 };
 
-// The names declared in `path` (empty when it is not an OBJ, cannot be read, or declares none).
+// A name a file may give a face or vertex: one word of at most 32 characters without ',', '+',
+// '-' or '#', and not an id ("12", "f12", "v12", "e12").
+bool validFeatureName(const std::string& name);
+
+// The names declared in `path` (empty when it is not an OBJ, cannot be read, or declares none);
+// for a polygon file (core/polygon.h) the names of its edges and caps.
 // Reads only the leading comments unless the file declares names. Throws dg::Error naming the
 // file for a malformed declaration: a bad name, a repeated name, more names than vertices.
 FeatureNames readFeatureNames(const std::string& path);

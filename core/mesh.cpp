@@ -22,6 +22,7 @@
 #include "core/mesh_steps.h"
 #include "core/import_guard.h"
 #include "core/mesh_readers.h"
+#include "core/polygon.h"
 #include "core/self_intersection.h"
 
 namespace dg {
@@ -32,7 +33,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kExtensions[] = {"obj", "stl", "ply", "off", "gltf", "glb"};
+constexpr const char* kExtensions[] = {"obj", "stl", "ply", "off", "gltf", "glb", "poly"};
 
 std::string lower(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -132,6 +133,8 @@ TriangleMesh importMesh(const std::string& path) {
     for (const char* e : kExtensions) list += (list.empty() ? "" : " ") + std::string(e);
     throw Error(path, "unknown extension '" + ext + "' (supported: " + list + ")");
   }
+
+  if (bare == "poly") return polygonPrism(readPolygon(path));  // a polygon as its prism (core/polygon.h)
 
   if (readsNatively(bare)) {
     TriangleMesh out = readMeshNative(path, bare);

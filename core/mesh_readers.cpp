@@ -563,6 +563,11 @@ TriangleMesh readStl(const std::string& path, const std::string& data, const Rea
 
 }  // namespace
 
+void triangulatePolygon(const std::vector<Vec3>& positions, const std::vector<int>& polygon,
+                        std::vector<std::array<int, 3>>& out) {
+  triangulate(positions, polygon, out);
+}
+
 bool readsNatively(const std::string& ext) { return ext == "obj" || ext == "off" || ext == "ply" || ext == "stl"; }
 
 TriangleMesh readMeshNative(const std::string& path, const std::string& ext, const ReaderLimits& limits) {

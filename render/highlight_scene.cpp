@@ -5,6 +5,7 @@
 
 #include "render/ids.h"
 #include "render/palette.h"
+#include "render/plane_scene.h"
 
 namespace dg::render {
 namespace {
@@ -57,6 +58,11 @@ HighlightScenes buildHighlightScenes(const DualModel& m, const Overlay& base, co
                                      const std::vector<int>& vertices, const std::vector<int>& edges,
                                      const DualSceneOptions& o) {
   HighlightScenes h;
+  if (o.plane) {  // the 2-D mode's highlight (render/plane_scene.h)
+    addPlaneHighlight(h.real, h.dual, m, faces, edges, o);
+    h.any = !faces.empty() || !edges.empty();
+    return h;
+  }
   const double r0 = dualCompressRadius(m, o);
   auto show = [&](const Vec3& p) { return compressDual(p, r0); };
   const int nf = int(m.faces.size());

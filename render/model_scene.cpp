@@ -1,6 +1,7 @@
 #include "render/model_scene.h"
 #include "render/highlight_scene.h"
 #include "render/palette.h"
+#include "render/plane_scene.h"
 
 #include <algorithm>
 #include <cmath>
@@ -256,6 +257,7 @@ std::string dualPointLabel(const DualModel& m, const std::vector<int>& faces) {
 }
 
 Scene buildRealScene(const DualModel& m, const Overlay& ov, const RealSceneOptions& o) {
+  if (o.plane) return buildPlaneRealScene(m, ov, o);
   Scene s;
   s.title = "Real view";
   const double r = objectRadius(m);
@@ -455,6 +457,7 @@ Scene buildRealScene(const DualModel& m, const Overlay& ov, const RealSceneOptio
 // ------------------------------------------------------------------ dual view
 
 Scene buildDualScene(const DualModel& m, const Overlay& ov, const DualSceneOptions& o) {
+  if (o.plane) return buildPlaneDualScene(m, ov, o);
   Scene s;
   s.title = "Dual view";
   const double r0 = dualCompressRadius(m, o);

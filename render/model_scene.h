@@ -45,6 +45,8 @@ struct Overlay {
 };
 
 struct RealSceneOptions {
+  // The 2-D mode (render/plane_scene.h): a polygon's model drawn as the polygon in its plane.
+  bool plane = false;
   bool faces = true, edges = true, vertices = true;
   bool hull = false;  // translucent convex hull
   bool table = true, axes = true, labels = true;
@@ -61,6 +63,8 @@ struct RealSceneOptions {
 };
 
 struct DualSceneOptions {
+  // The 2-D mode (render/plane_scene.h): the polygon's dual in the plane w = 0.
+  bool plane = false;
   bool dual_edges = true, dual_faces = true;
   bool polar = true;  // the polar of the hull: the cell around the dual origin (§5.6)
   bool axes = true, labels = true, table = true;

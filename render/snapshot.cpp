@@ -160,4 +160,12 @@ Snapshot renderSnapshot(Renderer& renderer, const SnapshotScenes& scenes, const 
   return snap;
 }
 
+void usePlaneView(SnapshotOptions& o) {
+  o.real.plane = o.dual.plane = true;
+  o.rotation = Rotation{};
+  o.rotation.azimuth_deg = 0;
+  o.rotation.elevation_deg = 0;
+  o.orthographic = true;
+}
+
 }  // namespace dg::render

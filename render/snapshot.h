@@ -62,6 +62,11 @@ Snapshot renderSnapshot(Renderer& renderer, const DualModel& model, const Overla
                         const SnapshotOptions& options,
                         const std::function<void()>& before_resolve = {});
 
+// The 2-D mode for a polygon's model (core/polygon.h, render/plane_scene.h): both views drawn as
+// the plane, seen along its normal (the model's +z: turntable azimuth 0, elevation 0) in
+// parallel projection. Every other option is kept.
+void usePlaneView(SnapshotOptions& options);
+
 // "both", "real", "dual" as a ViewMode; nullopt for any other text.
 std::optional<ViewMode> parseViewMode(const std::string& text);
 

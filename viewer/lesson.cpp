@@ -33,7 +33,7 @@ const std::vector<std::string>& lessonCommands() {
   static const std::vector<std::string> v = {"open",      "toggle",    "camera",     "fit",       "orbit",  "rotation-mode",
                                              "hover",     "pair",      "point",      "roll",      "next-pair",
                                              "prev-pair", "next-point", "next-roll", "filter",    "run-planner",
-                                             "origin",    "zoom"};
+                                             "origin",    "zoom",      "mode"};
   return v;
 }
 
@@ -110,6 +110,7 @@ Lesson parseLesson(const std::string& text, const std::string& source, const std
       // scriptNumber says "line N: ..."; the lesson's message names the file first.
       throw Error(source, e.what());
     }
+    if (c.verb == "mode" && c.args[0] != "2d" && c.args[0] != "3d") fail(c.line, "'mode' takes 2d or 3d");
     if (c.verb == "origin" && !(c.args.size() == 3 || (c.args.size() == 1 && c.args[0] == "centroid")))
       fail(c.line, "'origin' takes X Y Z (file units, the mesh file's frame) or 'centroid'");
     if (c.verb == "open") {

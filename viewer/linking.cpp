@@ -5,6 +5,7 @@
 #include "render/ids.h"
 #include "viewer/numbers.h"
 #include "core/feature_names.h"
+#include "core/polygon.h"
 
 namespace dg::viewer {
 
@@ -37,6 +38,23 @@ std::string faceLabel(const DualModel& m, int f) {
 }
 
 std::string describeLink(const DualModel& m, const Link& l) {
+  if (isPolygonFile(m.source) && (l.face >= 0 || l.edge >= 0)) {
+    // A polygon (core/polygon.h): its edges are side faces, its vertices vertical edges.
+    const PolygonSection s = polygonSection(m);
+    if (l.face >= 0 && s.is_edge[size_t(l.face)]) {
+      const Face& f = m.faces[size_t(l.face)];
+      return "edge " + f.name + " of the polygon: its line's dual point " + f.name + "' = (" + num(f.dual.x()) + ", " +
+             num(f.dual.y()) + "), sign " +
+             (f.sign > 0 ? "+" : "-") + "\ndistance of the line from the origin 1/|" + f.name + "'| = " + num(planeDistance(f.dual));
+    }
+    if (l.edge >= 0 && s.is_vertex[size_t(l.edge)]) {
+      const Edge& e = m.edges[size_t(l.edge)];
+      const Vec3 q = s.point(m, l.edge);  // about the origin (model frame)
+      return "vertex " + edgeLabel(m, l.edge) + " of the polygon at (" + num(q.x()) + ", " + num(q.y()) + ") from the origin (" +
+             (e.convex ? "convex" : "concave") + ")\ndual line through " + faceLabel(m, e.faces[0]) + "' and " +
+             faceLabel(m, e.faces[1]) + "' (Remark 2.3.4)";
+    }
+  }
   if (l.face >= 0) {
     const Face& f = m.faces[size_t(l.face)];
     return "face " + f.name + " (id " + std::to_string(l.face) + "): dual " + vec(f.dual) + ", sign " +

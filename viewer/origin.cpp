@@ -31,7 +31,14 @@ std::vector<double> gripperKey(const GripperParams& g) {
 
 }  // namespace
 
+std::optional<Vec3> Viewer::inPlane(std::optional<Vec3> origin_in_file) const {
+  // The 2-D mode keeps the origin in the polygon's plane, the file's z = 0 (core/polygon.h).
+  if (origin_in_file && settings_.display.plane) origin_in_file->z() = 0;
+  return origin_in_file;
+}
+
 bool Viewer::setDualizationOrigin(std::optional<Vec3> origin_in_file, std::string* why) {
+  origin_in_file = inPlane(origin_in_file);
   if (!model_ || !origin_base_) {
     if (why) *why = "no model is open";
     return false;
@@ -47,6 +54,7 @@ bool Viewer::setDualizationOrigin(std::optional<Vec3> origin_in_file, std::strin
 }
 
 void Viewer::requestOrigin(std::optional<Vec3> origin_in_file) {
+  origin_in_file = inPlane(origin_in_file);
   if (!model_ || !origin_base_) return;
   origin_serial_ += 1;
   OriginRequest r{origin_base_, origin_in_file, settings_.unit, gripper_, std::nullopt, origin_serial_};

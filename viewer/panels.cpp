@@ -15,6 +15,7 @@
 #include "viewer/numbers.h"
 #include "core/error.h"
 #include "core/feature_names.h"
+#include "core/polygon.h"
 #include "core/planner_limits.h"
 
 namespace dg::viewer {
@@ -220,7 +221,15 @@ void Viewer::panelModel() {
   const DualModel& m = *model_;
   // The file name only: the folder is the user's machine, not the model (and screenshots are shared).
   ImGui::TextWrapped("%s", std::filesystem::path(path_).filename().string().c_str());
-  ImGui::Text("faces %zu  vertices %zu  edges %zu", m.faces.size(), m.vertices.size(), m.edges.size());
+  if (isPolygonFile(m.source)) {
+    // A polygon is modelled as its prism (core/polygon.h): say both.
+    const PolygonSection sec = polygonSection(m);
+    ImGui::Text("polygon: %zu edges, %zu vertices", sec.edges.size(), sec.vertices.size());
+    ImGui::TextColored(kDim, "modelled as its prism: faces %zu  vertices %zu  edges %zu", m.faces.size(), m.vertices.size(),
+                       m.edges.size());
+  } else {
+    ImGui::Text("faces %zu  vertices %zu  edges %zu", m.faces.size(), m.vertices.size(), m.edges.size());
+  }
   ImGui::Text("%s, volume %.4g, diagonal %.4g", m.convex ? "convex" : "concave", m.volume, m.diagonal);
   if (m.bodies > 1) {
     int body = m.body;
@@ -244,8 +253,69 @@ void Viewer::panelModel() {
   panelTables();
 }
 
+void Viewer::panelPlaneTables() {
+  // The 2-D mode's tables (§3.1 in the plane): the edges with their dual points, the vertices
+  // with their dual lines; rows link to both views as the 3-D tables' do.
+  const DualModel& m = *model_;
+  const PolygonSection s = polygonSection(m);
+  const ImGuiTableFlags fl = ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersOuter |
+                             ImGuiTableFlags_Resizable | ImGuiTableFlags_SizingStretchProp;
+  if (ImGui::TreeNode("Edge table (2-D)")) {
+    if (ImGui::BeginTable("edges2d", 4, fl, ImVec2(0, 180 * ui_scale_))) {
+      for (const char* c : {"edge", "dual point (u, v)", "sign", "distance"}) ImGui::TableSetupColumn(c);
+      ImGui::TableSetupScrollFreeze(0, 1);
+      ImGui::TableHeadersRow();
+      for (int f : s.edges) {
+        const Face& x = m.faces[size_t(f)];
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::PushID(f);
+        if (ImGui::Selectable(x.name.c_str(), selected_.face == f, ImGuiSelectableFlags_SpanAllColumns)) selected_ = Link{f, -1, -1};
+        if (ImGui::IsItemHovered()) table_hover_ = Link{f, -1, -1};
+        ImGui::PopID();
+        ImGui::TableNextColumn();
+        ImGui::Text("(%s, %s)", num(x.dual.x()).c_str(), num(x.dual.y()).c_str());
+        ImGui::TableNextColumn();
+        ImGui::TextColored(x.sign > 0 ? kGood : kBad, "%s", x.sign > 0 ? "+" : "-");
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(num(planeDistance(x.dual), 4).c_str());
+      }
+      ImGui::EndTable();
+    }
+    ImGui::TreePop();
+  }
+  if (ImGui::TreeNode("Vertex table (2-D)")) {
+    if (ImGui::BeginTable("vertices2d", 3, fl, ImVec2(0, 180 * ui_scale_))) {
+      for (const char* c : {"vertex", "position", "dual line through"}) ImGui::TableSetupColumn(c);
+      ImGui::TableSetupScrollFreeze(0, 1);
+      ImGui::TableHeadersRow();
+      for (int e : s.vertices) {
+        const Edge& x = m.edges[size_t(e)];
+        const Vec3 q = s.point(m, e);
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::PushID(e);
+        if (ImGui::Selectable(edgeLabel(m, e).c_str(), selected_.edge == e, ImGuiSelectableFlags_SpanAllColumns))
+          selected_ = Link{-1, -1, e};
+        if (ImGui::IsItemHovered()) table_hover_ = Link{-1, -1, e};
+        ImGui::PopID();
+        ImGui::TableNextColumn();
+        ImGui::Text("(%s, %s)", num(q.x()).c_str(), num(q.y()).c_str());
+        ImGui::TableNextColumn();
+        ImGui::Text("%s', %s'", faceLabel(m, x.faces[0]).c_str(), faceLabel(m, x.faces[1]).c_str());
+      }
+      ImGui::EndTable();
+    }
+    ImGui::TreePop();
+  }
+}
+
 void Viewer::panelTables() {
   const DualModel& m = *model_;
+  if (settings_.display.plane) {
+    panelPlaneTables();
+    return;
+  }
   if (ImGui::TreeNode("Face table")) {
     static const char* cols[] = {"face", "dual point", "sign", "distance", "hull"};
     const ImGuiTableFlags fl = ImGuiTableFlags_Sortable | ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg |
@@ -331,6 +401,16 @@ void Viewer::panelTables() {
 
 void Viewer::panelDisplay() {
   if (!ImGui::CollapsingHeader("Display")) return;
+  if (model_ && isPolygonFile(model_->source)) {
+    // A polygon: its 2-D picture, or the prism it is modelled as (core/polygon.h).
+    int dims = settings_.display.plane ? 2 : 3;
+    ImGui::TextUnformatted("polygon:");
+    ImGui::SameLine();
+    bool changed = ImGui::RadioButton("2-D (plane)", &dims, 2);
+    ImGui::SameLine();
+    changed |= ImGui::RadioButton("3-D (its prism)", &dims, 3);
+    if (changed) setPlaneMode(dims == 2, nullptr);
+  }
   int k = 0;
   for (const std::string& n : toggleNames()) {
     bool* b = findToggle(settings_.display, n);
@@ -776,8 +856,9 @@ void Viewer::drawViewOverlays() {
   // The tooltip: the table entry of what is under the cursor (or forced by the script).
   const Link tip = forced_hover_ ? *forced_hover_ : view_hover_;
   if (model_ && !tip.empty() && !presenter_) {  // presenter mode names it in large type
-    if (forced_hover_) {
-      // Scripts have no mouse: pin the tooltip in the dual view's lower left corner.
+    if (forced_hover_ || bench_cursor_) {
+      // Scripts have no mouse (`hover`, `hover-at`): pin the tooltip in the dual view's lower
+      // left corner.
       const auto& r = views_[1].rect;
       ImGui::SetNextWindowPos(ImVec2(r[0] + 12, r[1] + r[3] - 12), ImGuiCond_Always, ImVec2(0, 1));
       ImGui::Begin("##pinned", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |

@@ -40,6 +40,7 @@ const std::map<std::string, Arity>& verbs() {
       {"presenter", {1, 1, false}},    {"palette", {1, 1, false}},
       {"drag-origin", {2, 3, false}}, {"expect-sign", {2, 2, false}},
       {"print-origin", {0, 0, false}}, {"print-layout", {0, 0, false}},
+      {"mode", {1, 1, false}},         {"hover-at", {1, 2, false}},    {"print-hover", {0, 0, false}},
   };
   return v;
 }
@@ -113,7 +114,13 @@ int scriptInt(const ScriptCommand& c, size_t arg) {
 
 int scriptFeature(const ScriptCommand& c, const std::string& kind, size_t arg, const DualModel& m) {
   const std::string& s = c.args.at(arg);
-  const int k = kind == "face" ? findFace(m, s) : kind == "vertex" ? findVertex(m, s) : -1;
+  int k = kind == "face" ? findFace(m, s) : kind == "vertex" ? findVertex(m, s) : -1;
+  if (kind == "edge")  // by its two faces as the labels name it ("F/G", either order), e.g. a polygon's vertex
+    for (int e = 0; e < int(m.edges.size()) && k < 0; ++e) {
+      const std::string label = edgeLabel(m, e);
+      const size_t slash = label.find('/');
+      if (label == s || (slash != std::string::npos && label.substr(slash + 1) + "/" + label.substr(0, slash) == s)) k = e;
+    }
   return k >= 0 ? k : scriptInt(c, arg);  // an id; out-of-range ids are refused by the caller
 }
 

@@ -20,6 +20,9 @@
 //   per view whose legend panel shows; window coordinates) |
 //   presenter on|off | palette standard|high-contrast | zoom real|dual FACTOR (> 1 closer; 1 fits) |
 //   lesson FILE | lesson-next | lesson-prev | lesson-step K | expect-lesson-step K | close-lesson |
+//   mode 2d|3d (the 2-D mode of a polygon file, or the 3-D view of its prism) |
+//   hover-at X Y | hover-at none (the cursor put at window coordinates X, Y: picked as the mouse
+//   would be) | print-hover (one `hover kind=face|vertex|edge|none id=K name=N` line on stdout) |
 //   print-lesson (one `lesson step=K/N window=W,H caption_box=X,Y,W,H caption_text=X,Y,W,H` line:
 //   window coordinates of the caption as laid out in the last frame)
 // The lesson commands wait (frames drawn) until the step they ask for has run and its
@@ -61,7 +64,8 @@ std::vector<ScriptCommand> readScript(const std::string& path);
 
 // Parses an integer / a finite number argument; throws dg::Error("line N", ...) otherwise.
 int scriptInt(const ScriptCommand& c, size_t arg);
-// A face or vertex (`kind` "face" / "vertex") by name (B, v(3)) or id; other kinds: an id.
+// A face or vertex (`kind` "face" / "vertex") by name (B, v(3)), an edge by its faces' names
+// ("F/G" either way round, core/feature_names.h edgeLabel), or any of them by id.
 int scriptFeature(const ScriptCommand& c, const std::string& kind, size_t arg, const DualModel& model);
 double scriptNumber(const ScriptCommand& c, size_t arg);
 

@@ -9,6 +9,7 @@
 
 #include "viewer/viewer.h"
 #include "core/error.h"
+#include "core/feature_names.h"
 
 namespace dg::viewer {
 
@@ -316,6 +317,29 @@ void Viewer::runCommand(const ScriptCommand& c) {
     dragOrigin((*at)[0] + scriptNumber(c, 0), (*at)[1] + scriptNumber(c, 1), c.args.size() == 3);
     origin_drag_.reset();
     if (!origin_message_.empty()) throw Error(where, "origin refused: " + origin_message_);
+  } else if (v == "mode") {
+    if (c.args[0] != "2d" && c.args[0] != "3d") throw Error(where, "mode 2d|3d, got '" + c.args[0] + "'");
+    std::string why;
+    if (!setPlaneMode(c.args[0] == "2d", &why)) throw Error(where, why);
+  } else if (v == "hover-at") {
+    // The cursor put at window coordinates: the next frames pick under it as under the mouse.
+    if (c.args[0] == "none") {
+      bench_cursor_.reset();
+      return;
+    }
+    if (c.args.size() != 2) throw Error(where, "hover-at X Y, or hover-at none");
+    bench_cursor_ = std::array<double, 2>{scriptNumber(c, 0), scriptNumber(c, 1)};
+    wake_frames_ = std::max(wake_frames_, 3);
+  } else if (v == "print-hover") {
+    const Link& l = shown_;
+    const char* kind = l.face >= 0 ? "face" : l.vertex >= 0 ? "vertex" : l.edge >= 0 ? "edge" : "none";
+    const int id = l.face >= 0 ? l.face : l.vertex >= 0 ? l.vertex : l.edge;
+    std::string name;
+    if (model_ && l.face >= 0) name = model_->faces[size_t(l.face)].name;
+    else if (model_ && l.vertex >= 0) name = vertexLabel(*model_, l.vertex);
+    else if (model_ && l.edge >= 0) name = edgeLabel(*model_, l.edge);
+    std::printf("hover kind=%s id=%d name=%s\n", kind, id, name.c_str());
+    std::fflush(stdout);
   } else if (v == "expect-sign") {
     if (!model_) throw Error(where, "no model is open");
     const int f = scriptFeature(c, "face", 0, *model_);

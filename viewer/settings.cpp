@@ -140,6 +140,7 @@ render::RealSceneOptions realSceneOptions(const DisplayToggles& t) {
   ro.axes = t.axes;
   ro.face_colors = t.face_colors;
   ro.see_through = t.see_through;
+  ro.plane = t.plane;
   return ro;
 }
 
@@ -152,6 +153,7 @@ render::DualSceneOptions dualSceneOptions(const DisplayToggles& t) {
   dop.labels = t.labels;
   dop.table = t.table;
   dop.compress = t.compress;
+  dop.plane = t.plane;
   return dop;
 }
 

@@ -19,6 +19,10 @@ struct DisplayToggles {
   bool gripper_models = false;  // G_o and G_i over the gripper (the dual-model lesson, §4.1)
   bool see_through = false;     // grasp points and axis drawn through nearer geometry
   bool frame_time = true;       // the ms/frame readout in the menu bar (never in screenshots)
+  // The 2-D mode (render/plane_scene.h): a polygon file's model drawn as the polygon and its dual
+  // in the plane, seen along its normal. Not a toggle name and not persisted: opening a polygon
+  // file (core/polygon.h) sets it, opening any other clears it, `mode 2d|3d` switches.
+  bool plane = false;
   bool operator==(const DisplayToggles&) const = default;
 };
 // The toggle called `name` (see toggleNames), nullptr when there is none.

@@ -22,10 +22,12 @@
 
 #include "core/error.h"
 #include "core/output_file.h"
+#include "core/polygon.h"
 #include "render/ids.h"
 #include "render/image.h"
 #include "render/model_scene.h"
 #include "render/palette.h"
+#include "render/snapshot.h"
 
 namespace dg::viewer {
 
@@ -58,7 +60,11 @@ std::vector<std::string> bundledFiles(const std::string& sub, const std::string&
 
 }  // namespace
 
-std::vector<std::string> bundledModels() { return bundledFiles("", ".obj"); }
+std::vector<std::string> bundledModels() {
+  std::vector<std::string> all = bundledFiles("", ".obj");
+  for (std::string& p : bundledFiles("", ".poly")) all.push_back(std::move(p));  // the 2-D polygons (core/polygon.h)
+  return all;
+}
 std::vector<std::string> bundledLessons() { return bundledFiles("lessons", ".lesson"); }
 
 namespace {
@@ -191,6 +197,7 @@ void Viewer::openFile(const std::string& path, int body) {
   r.model.tolerances = model_options_.tolerances;
   r.model.body = body;
   r.scenes = settings_.display;
+  r.scenes->plane = isPolygonFile(path);  // a polygon opens in the 2-D mode
   loader_.start(std::move(r));
   load_frames_at_start_ = frames_;
   message_ = "loading " + fs::path(path).filename().string() + " ...";
@@ -219,6 +226,7 @@ void Viewer::pollLoad() {
   prebuilt_model_ = out->model;
   prebuilt_toggles_ = out->request.scenes.value_or(DisplayToggles{});
   const std::string precision = precisionWarning(*out->model);
+  settings_.display.plane = isPolygonFile(path_);  // a polygon in 2-D, anything else in 3-D
   setModel(std::move(out->model));
   addRecent(settings_, path_);
   error_.clear();
@@ -381,6 +389,8 @@ void Viewer::updatePose() {
 
 void Viewer::rebuildScenes() {
   scenes_dirty_ = false;
+  // The 2-D mode shows a polygon's model only (a restored state may pair it with another).
+  if (settings_.display.plane && (!model_ || !isPolygonFile(model_->source))) settings_.display.plane = false;
   if (!model_) {
     views_[0].scene = views_[1].scene = render::Scene{};
   } else {
@@ -488,6 +498,7 @@ void Viewer::applyHighlight(const std::vector<Link>& links) {
   render::DualSceneOptions dop;
   dop.dual_edges = t.dual_edges;
   dop.compress = t.compress;
+  dop.plane = t.plane;
   render::HighlightScenes h = highlightScenes(*model_, base_overlay_, links, dop);
   lit_faces_ = highlightedFaces(base_overlay_, links);
   recolourFaces(lit_faces_, true);
@@ -546,7 +557,12 @@ render::Camera Viewer::camera(int v) const {
   const auto& r = views_[size_t(v)].rect;
   const double aspect = double(std::max(r[2], 1.0f)) / std::max(r[3], 1.0f);
   const double radius = views_[size_t(v)].radius > 0 ? views_[size_t(v)].radius : 1;
-  render::Camera c = render::fitCamera(rotation_, radius, aspect, views_[size_t(v)].zoom);
+  // The 2-D mode looks along the plane's normal in parallel projection, rotation locked
+  // (render::usePlaneView: the same view as `snapshot` of a polygon).
+  render::SnapshotOptions plane;
+  if (settings_.display.plane) render::usePlaneView(plane);
+  render::Camera c = render::fitCamera(settings_.display.plane ? plane.rotation : rotation_, radius, aspect,
+                                       views_[size_t(v)].zoom, 30, settings_.display.plane);
   c.target = views_[size_t(v)].target;
   const double t = c.target.norm();
   c.near_plane = std::max(c.distance - 3 * radius - t, c.distance * 1e-3);
@@ -563,6 +579,23 @@ void Viewer::setView(double azimuth_deg, double elevation_deg) {
   r.azimuth_deg = azimuth_deg;
   r.elevation_deg = std::clamp(elevation_deg, -89.0, 89.0);
   rotation_ = render::withMode(r, settings_.rotation_mode);
+}
+
+bool Viewer::setPlaneMode(bool plane, std::string* why) {
+  if (plane && (!model_ || !isPolygonFile(model_->source))) {
+    if (why) *why = "the 2-D mode needs a polygon file (.poly, docs/VIEWER.md)";
+    return false;
+  }
+  if (settings_.display.plane == plane) return true;
+  settings_.display.plane = plane;
+  // The origin goes back into the plane (a 3-D drag may have left it).
+  if (plane && model_options_.origin_in_file && model_options_.origin_in_file->z() != 0)
+    setDualizationOrigin(model_options_.origin_in_file, nullptr);
+  for (View& v : views_) v.zoom = 1, v.target = Vec3::Zero();
+  radius_valid_ = false;
+  scenes_dirty_ = view_dirty_ = true;
+  message_ = plane ? "2-D mode: the polygon and its dual in the plane" : "3-D mode: the polygon's prism";
+  return true;
 }
 
 void Viewer::setRotationMode(render::RotationMode mode) {
@@ -654,7 +687,8 @@ void Viewer::handleMouse() {
       startOriginDrag(x, y);
     } else {
       drag_view_ = viewAt(x, y);
-      drag_button_ = left && !shift ? 0 : 1;
+      // In the 2-D mode the rotation is locked: a left drag pans.
+      drag_button_ = left && !shift && !settings_.display.plane ? 0 : 1;
     }
   }
   if (dragging_split_) {

@@ -61,7 +61,8 @@ struct ViewerOptions {
 // can be opened or the script does not parse.
 int runViewer(const ViewerOptions& options);
 
-// Folders searched for the bundled models (assets/ beside the source tree or installed).
+// The bundled models (assets/ beside the source tree or installed): the polyhedra (.obj), then
+// the polygons of the 2-D mode (.poly).
 std::vector<std::string> bundledModels();
 
 class Viewer {
@@ -107,6 +108,11 @@ private:
   // ---- the dualization origin (origin.cpp)
   // Like setDualizationOrigin, but on the worker for large models (a drag: the latest wins).
   void requestOrigin(std::optional<Vec3> origin_in_file);
+  // The origin as the current mode allows it: in the 2-D mode moved into the polygon's plane.
+  std::optional<Vec3> inPlane(std::optional<Vec3> origin_in_file) const;
+  // `mode 2d|3d` (script, lesson, Display panel): false with the reason when the model is no
+  // polygon (the 2-D mode needs a polygon file, core/polygon.h).
+  bool setPlaneMode(bool plane, std::string* why);
   void pollOrigin();                    // swaps in the worker's latest outcome
   void applyOrigin(OriginOutcome out);  // the swap (or the refusal's line)
   const PairSetCounts* pairCounts();    // FPO counts of the shown model, computed once per change
@@ -151,6 +157,7 @@ private:
   void drawMenu();
   void panelModel();
   void panelTables();
+  void panelPlaneTables();  // the 2-D mode's edge and vertex tables
   void panelDisplay();
   void panelGripper();
   void panelPlanner();

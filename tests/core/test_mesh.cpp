@@ -354,7 +354,7 @@ TEST(MeshImport, BadFilesThrowNamingTheFile) {
   expectRefused((dir.path() / "missing.obj").string(), "no such file");
   fs::create_directories(dir.path() / "folder.obj");
   expectRefused((dir.path() / "folder.obj").string(), "directory");
-  expectRefused(dir.file("model.xyz", "v 0 0 0\n"), "unknown extension '.xyz' (supported: obj stl ply off gltf glb)");
+  expectRefused(dir.file("model.xyz", "v 0 0 0\n"), "unknown extension '.xyz' (supported: obj stl ply off gltf glb poly)");
   expectRefused(dir.file("noext", "v 0 0 0\n"), "unknown extension");
   expectRefused(dir.file("nan.obj", "v nan 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 3 4\n"),
                 "line 1: non-finite coordinate");
