@@ -20,6 +20,10 @@ struct DisplayToggles {
   bool see_through = false;     // grasp points and axis drawn through nearer geometry
   bool frame_time = true;       // the ms/frame readout in the menu bar (never in screenshots)
   bool legend_margin = false;   // each view's legend in a strip beside its geometry, never over it
+  // The 2-D mode (render/plane_scene.h): a polygon file's model drawn as the polygon and its dual
+  // in the plane, seen along its normal. Not a toggle name and not persisted: opening a polygon
+  // file (core/polygon.h) sets it, opening any other clears it, `mode 2d|3d` switches.
+  bool plane = false;
   bool operator==(const DisplayToggles&) const = default;
 };
 // The toggle called `name` (see toggleNames), nullptr when there is none.
