@@ -223,12 +223,6 @@ GripperGeometry gripperGeometry(const GripperParams& g, double width) {
   return G;
 }
 
-double planeSide(const GripperPlane& plane, const Vec3& q) {
-  if (plane.dual_valid) return intersectionValue(q, plane.dual) * plane.offset;
-  // The plane passes through the origin: no finite dual point. Same predicate, primal form.
-  return plane.normal.dot(q) - plane.offset;
-}
-
 std::array<GripperPlane, 6> boxPlanes(const GripperBox& box, const Mat3& R, const Vec3& c,
                                       double diagonal) {
   std::array<GripperPlane, 6> planes;

@@ -147,7 +147,12 @@ struct GripperPlane {
 // Signed primal side of q for a gripper plane: > 0 beyond the plane (outside the convex model),
 // in length units. Uses the dual predicate (q·P' − 1)·d when the dual point is finite; for a
 // plane through the origin it falls back to the primal form n·q − d of the same predicate.
-double planeSide(const GripperPlane& plane, const Vec3& q);
+// Inline: the interference search evaluates it for every vertex of every candidate triangle.
+inline double planeSide(const GripperPlane& plane, const Vec3& q) {
+  if (plane.dual_valid) return intersectionValue(q, plane.dual) * plane.offset;
+  // The plane passes through the origin: no finite dual point. Same predicate, primal form.
+  return plane.normal.dot(q) - plane.offset;
+}
 
 // The gripper dualized in the frame being checked (§6.9): 6 planes of G_o and 6 of G_i, in the
 // model frame, dualized from the model origin. Order in each: −x, +x, −y, +y, −z, +z.

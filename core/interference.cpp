@@ -32,59 +32,47 @@ namespace {
 constexpr int kLeafSize = 4;
 constexpr int kStackSize = 96;  // median splits keep the depth near log2(n/4) + 1
 
-// The box as the query sees it: its dual planes, corners and axes in the model frame.
-struct BoxQuery {
-  std::array<GripperPlane, 6> planes;
-  std::array<Vec3, 8> corners;
-  Vec3 center, half, ext;  // ext: half extents of the box's model-frame AABB
-  Mat3 R, absR;            // absR = |R|, entrywise
-  Vec3 lo, hi;             // the model-frame AABB widened far beyond rounding (triangle reject)
-};
-
-BoxQuery makeQuery(const GripperBox& local, const Mat3& R, const Vec3& c, double diagonal) {
-  BoxQuery q;
-  q.planes = boxPlanes(local, R, c, diagonal);
-  for (int k = 0; k < 8; ++k) {
-    const Vec3 l((k & 1) ? local.hi.x() : local.lo.x(), (k & 2) ? local.hi.y() : local.lo.y(),
-                 (k & 4) ? local.hi.z() : local.lo.z());
-    q.corners[k] = R * l + c;
-  }
-  q.center = R * local.center() + c;
-  q.half = local.halfExtents();
-  q.absR = R.cwiseAbs();
-  q.ext = q.absR * q.half;
-  q.R = R;
-  // Far above the rounding of the plane sides (~1e-16 of the coordinates), far below any feature:
-  // a triangle this far outside cannot meet the open box in triangleHitsBox's arithmetic either.
-  const double margin = 1e-9 * (q.center.cwiseAbs().maxCoeff() + q.ext.maxCoeff() + diagonal);
-  q.lo = q.center - q.ext - Vec3::Constant(margin);
-  q.hi = q.center + q.ext + Vec3::Constant(margin);
-  return q;
+// Far above the rounding of the plane sides and of the bound tests (~1e-16 of the coordinates),
+// far below any feature: the pruning tests below give way by this much, so they never reject
+// what triangleHitsBox's arithmetic would accept.
+double pruneMargin(const PlacedBox& q, double diagonal) {
+  return 1e-9 * (q.center.cwiseAbs().maxCoeff() + q.ext.maxCoeff() + diagonal);
 }
 
-// Node AABB (centre cn, half extents en) against the oriented box: separating axes of the
-// AABB (3) and of the box (3). Conservative (never rejects an overlap).
-inline bool nodeOverlaps(const double* lo, const double* hi, const BoxQuery& q) {
-  // The AABB axes first, against the box's widened AABB: two comparisons an axis, and never a
-  // rejection the centre/extent form (below) would not make.
+// Node box (float centre and half extents, rounded outward) against the oriented box: the
+// separating axes of the node's AABB (3) and of the box (3). Conservative (never rejects an
+// overlap).
+inline bool nodeOverlaps(const float* center, const float* half, const PlacedBox& q,
+                         double margin) {
+  const Vec3 d(double(center[0]) - q.center[0], double(center[1]) - q.center[1],
+               double(center[2]) - q.center[2]);
+  const Vec3 e(half[0], half[1], half[2]);
   for (int k = 0; k < 3; ++k)
-    if (lo[k] > q.hi[k] || hi[k] < q.lo[k]) return false;
-  Vec3 cn, en;
-  for (int k = 0; k < 3; ++k) {
-    cn[k] = 0.5 * (lo[k] + hi[k]);
-    en[k] = 0.5 * (hi[k] - lo[k]);
-  }
-  const Vec3 d = cn - q.center;
-  for (int j = 0; j < 3; ++j) {
-    const double r = q.absR.col(j).dot(en);
-    if (std::abs(q.R.col(j).dot(d)) > q.half[j] + r) return false;
-  }
+    if (std::abs(d[k]) > e[k] + q.ext[k] + margin) return false;
+  for (int j = 0; j < 3; ++j)
+    if (std::abs(q.R.col(j).dot(d)) > q.half[j] + q.absR.col(j).dot(e) + margin) return false;
   return true;
+}
+
+// Float bounds of the double interval [lo, hi], rounded outward: center ± half contains it.
+// Coordinates beyond float's range get an unbounded box (every test then passes it).
+void floatBounds(double lo, double hi, float* center, float* half) {
+  const float c = static_cast<float>(0.5 * lo + 0.5 * hi);
+  const double h = std::max(hi - double(c), double(c) - lo);
+  // One float step up covers the float rounding of h and the double rounding of the differences.
+  const float hf = std::nextafter(static_cast<float>(h), INFINITY);
+  if (std::isfinite(c) && std::isfinite(hf)) {
+    *center = c;
+    *half = hf;
+  } else {
+    *center = 0;
+    *half = INFINITY;
+  }
 }
 
 // The closed triangle p (9 coordinates) wholly beyond one side of the box's widened model-frame
 // AABB: a cheap reject before the six dual plane sides are evaluated.
-inline bool triangleOutsideAabb(const double* p, const BoxQuery& q) {
+inline bool triangleOutsideAabb(const double* p, const PlacedBox& q) {
   for (int k = 0; k < 3; ++k) {
     const double lo = q.lo[k], hi = q.hi[k];
     if ((p[k] < lo && p[3 + k] < lo && p[6 + k] < lo) || (p[k] > hi && p[3 + k] > hi && p[6 + k] > hi)) return true;
@@ -95,8 +83,32 @@ inline bool triangleOutsideAabb(const double* p, const BoxQuery& q) {
 // Triangle (closed) against the open box: vertex inside, edge crossing a face, box edge
 // piercing the triangle. s[v][k] are the signed sides of the triangle's vertices for the box's
 // six planes, evaluated with the dual predicate (planeSide); < 0 is inside.
-inline bool triangleHitsBox(const Vec3* V, const int32_t* vid, const BoxQuery& q,
-                            InterferenceHit* hit) {
+// The box's corners in the model frame, computed when a triangle first needs them (most
+// queries settle every triangle by the plane sides alone).
+class BoxCorners {
+public:
+  explicit BoxCorners(const PlacedBox& q) : q_(q) {}
+  const std::array<Vec3, 8>& get() {
+    if (!ready_) {
+      const GripperBox& b = q_.local;
+      for (int k = 0; k < 8; ++k) {
+        const Vec3 l((k & 1) ? b.hi.x() : b.lo.x(), (k & 2) ? b.hi.y() : b.lo.y(),
+                     (k & 4) ? b.hi.z() : b.lo.z());
+        corners_[k] = q_.R * l + q_.c;
+      }
+      ready_ = true;
+    }
+    return corners_;
+  }
+
+private:
+  const PlacedBox& q_;
+  std::array<Vec3, 8> corners_;
+  bool ready_ = false;
+};
+
+inline bool triangleHitsBox(const Vec3* V, const int32_t* vid, const PlacedBox& q,
+                            BoxCorners& box_corners, InterferenceHit* hit) {
   double s[3][6];
   for (int k = 0; k < 6; ++k) {
     bool all_out = true;
@@ -145,10 +157,11 @@ inline bool triangleHitsBox(const Vec3* V, const int32_t* vid, const BoxQuery& q
   // plane, meeting the plane inside the closed triangle.
   const Vec3 e1 = V[1] - V[0], e2 = V[2] - V[0];
   const Vec3 n = e1.cross(e2);
+  const std::array<Vec3, 8>& corners = box_corners.get();
   double side[8];
   bool pos = false, neg = false;
   for (int k = 0; k < 8; ++k) {
-    side[k] = n.dot(q.corners[k] - V[0]);
+    side[k] = n.dot(corners[k] - V[0]);
     pos = pos || side[k] > 0;
     neg = neg || side[k] < 0;
   }
@@ -158,7 +171,7 @@ inline bool triangleHitsBox(const Vec3* V, const int32_t* vid, const BoxQuery& q
     const double a = side[c1], b = side[c2];
     if (!((a > 0 && b < 0) || (a < 0 && b > 0))) continue;
     const double t = a / (a - b);
-    const Vec3 p = q.corners[c1] + t * (q.corners[c2] - q.corners[c1]);
+    const Vec3 p = corners[c1] + t * (corners[c2] - corners[c1]);
     if (n.dot((V[1] - V[0]).cross(p - V[0])) >= 0 && n.dot((V[2] - V[1]).cross(p - V[1])) >= 0 &&
         n.dot((V[0] - V[2]).cross(p - V[2])) >= 0) {
       if (hit) {
@@ -231,18 +244,23 @@ int InterferenceChecker::build(int begin, int end, std::vector<Vec3>& centroids)
     const Work w = work.back();
     work.pop_back();
     Node node{};
-    for (int d = 0; d < 3; ++d) { node.lo[d] = INFINITY; node.hi[d] = -INFINITY; }
+    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
     Vec3 clo = Vec3::Constant(INFINITY), chi = Vec3::Constant(-INFINITY);
     for (int s = w.begin; s < w.end; ++s) {
       const int i = tri_ids_[s];
       for (int k = 0; k < 3; ++k)
         for (int d = 0; d < 3; ++d) {
           const double x = tri_pos_[9 * static_cast<size_t>(i) + 3 * k + d];
-          node.lo[d] = std::min(node.lo[d], x);
-          node.hi[d] = std::max(node.hi[d], x);
+          lo[d] = std::min(lo[d], x);
+          hi[d] = std::max(hi[d], x);
         }
       clo = clo.cwiseMin(centroids[i]);
       chi = chi.cwiseMax(centroids[i]);
+    }
+    for (int d = 0; d < 3; ++d) floatBounds(lo[d], hi[d], &node.center[d], &node.half[d]);
+    if (w.node == 0) {
+      lo_ = Vec3(lo[0], lo[1], lo[2]);
+      hi_ = Vec3(hi[0], hi[1], hi[2]);
     }
     if (w.end - w.begin <= kLeafSize) {
       node.first = w.begin;
@@ -269,29 +287,54 @@ int InterferenceChecker::build(int begin, int end, std::vector<Vec3>& centroids)
   return 0;
 }
 
+PlacedBox InterferenceChecker::place(const GripperBox& local, const Mat3& R, const Vec3& c) const {
+  PlacedBox q;
+  q.local = local;
+  q.R = R;
+  q.c = c;
+  q.planes = boxPlanes(local, R, c, diagonal_);
+  q.center = R * local.center() + c;
+  q.half = local.halfExtents();
+  q.absR = R.cwiseAbs();
+  q.ext = q.absR * q.half;
+  const double margin = pruneMargin(q, diagonal_);
+  q.lo = q.center - q.ext - Vec3::Constant(margin);
+  q.hi = q.center + q.ext + Vec3::Constant(margin);
+  return q;
+}
+
 bool InterferenceChecker::surfaceIntersects(const GripperBox& local, const Mat3& R, const Vec3& c,
                                             InterferenceHit* hit) const {
+  return surfaceIntersects(place(local, R, c), hit);
+}
+
+bool InterferenceChecker::surfaceIntersects(const PlacedBox& q, InterferenceHit* hit) const {
   if (nodes_.empty()) return false;
-  const BoxQuery q = makeQuery(local, R, c, diagonal_);
+  const double margin = pruneMargin(q, diagonal_);
+  auto overlaps = [&](const Node& node) { return nodeOverlaps(node.center, node.half, q, margin); };
+  if (!overlaps(nodes_[0])) return false;
+  BoxCorners corners(q);
+  // Depth first, right child first; a child is tested before it is pushed, so the stack holds
+  // only nodes that meet the box (the visiting order, hence the first witness, is that of a
+  // search that tests each node when it pops it).
   int stack[kStackSize];
   int top = 0;
   stack[top++] = 0;
   while (top > 0) {
     const Node& node = nodes_[stack[--top]];
-    if (!nodeOverlaps(node.lo, node.hi, q)) continue;
     if (node.count > 0) {
       for (int s = node.first; s < node.first + node.count; ++s) {
         const double* p = &tri_pos_[9 * static_cast<size_t>(s)];
         if (triangleOutsideAabb(p, q)) continue;
         const Vec3 V[3] = {Vec3(p[0], p[1], p[2]), Vec3(p[3], p[4], p[5]), Vec3(p[6], p[7], p[8])};
-        if (triangleHitsBox(V, &tri_vid_[3 * static_cast<size_t>(s)], q, hit)) {
+        if (triangleHitsBox(V, &tri_vid_[3 * static_cast<size_t>(s)], q, corners, hit)) {
           if (hit) hit->triangle = tri_ids_[s];
           return true;
         }
       }
     } else {
-      stack[top++] = node.first;
-      stack[top++] = node.first + 1;
+      if (overlaps(nodes_[node.first])) stack[top++] = node.first;
+      if (overlaps(nodes_[node.first + 1])) stack[top++] = node.first + 1;
     }
   }
   return false;
@@ -299,10 +342,14 @@ bool InterferenceChecker::surfaceIntersects(const GripperBox& local, const Mat3&
 
 bool InterferenceChecker::intersects(const GripperBox& local, const Mat3& R, const Vec3& c,
                                      InterferenceHit* hit) const {
-  if (surfaceIntersects(local, R, c, hit)) return true;
+  return intersects(place(local, R, c), hit);
+}
+
+bool InterferenceChecker::intersects(const PlacedBox& q, InterferenceHit* hit) const {
+  if (surfaceIntersects(q, hit)) return true;
   // No surface point inside the open box: the box is wholly inside or wholly outside the solid
   // (the box is connected), so one point decides.
-  const Vec3 p = R * local.center() + c;
+  const Vec3& p = q.center;
   if (contains(p)) {
     if (hit) {
       hit->kind = HitKind::box_inside_object;
@@ -327,7 +374,8 @@ bool InterferenceChecker::rayParity(const Vec3& p, const Vec3& dir, bool* degene
     // Slab test of the ray p + t dir, t ≥ 0.
     double t0 = 0, t1 = INFINITY;
     for (int d = 0; d < 3; ++d) {
-      double a = (node.lo[d] - p[d]) * inv[d], b = (node.hi[d] - p[d]) * inv[d];
+      const double lo = double(node.center[d]) - node.half[d], hi = double(node.center[d]) + node.half[d];
+      double a = (lo - p[d]) * inv[d], b = (hi - p[d]) * inv[d];
       if (a > b) std::swap(a, b);
       t0 = std::max(t0, a);
       t1 = std::min(t1, b);
@@ -371,9 +419,8 @@ bool InterferenceChecker::contains(const Vec3& p) const {
   // Outside the convex hull (dual test of §5.6.2: some facet's position vector is crossed).
   for (const Vec3& h : hull_duals_)
     if (intersectionValue(p, h) > 0) return false;
-  const Node& root = nodes_[0];
   for (int d = 0; d < 3; ++d)
-    if (p[d] < root.lo[d] || p[d] > root.hi[d]) return false;
+    if (p[d] < lo_[d] || p[d] > hi_[d]) return false;
   bool inside = false;
   for (const Vec3& dir : kRayDirs) {
     bool degenerate = false;
@@ -385,20 +432,24 @@ bool InterferenceChecker::contains(const Vec3& p) const {
 
 int InterferenceChecker::vertexBehind(const GripperPlane& plane) const {
   if (nodes_.empty()) return -1;
-  // planeSide is affine in q: side(q) = m·q − e with m, e from the primal plane.
+  // planeSide is affine in q: side(q) = m·q − e with m, e from the primal plane; a node's lowest
+  // side is m·centre − |m|·half − e, and it is skipped only when that lies beyond the margin.
   const Vec3& m = plane.normal;
+  const double margin = 1e-9 * (std::abs(plane.offset) + diagonal_);
+  auto behind = [&](const Node& node) {
+    double lowest = -plane.offset;
+    for (int d = 0; d < 3; ++d) lowest += m[d] * node.center[d] - std::abs(m[d]) * node.half[d];
+    return !(lowest >= margin);  // an unbounded node (NaN) stays
+  };
+  if (!behind(nodes_[0])) return -1;
   int stack[kStackSize];
   int top = 0;
   stack[top++] = 0;
   while (top > 0) {
     const Node& node = nodes_[stack[--top]];
-    double lowest = -plane.offset;
-    for (int d = 0; d < 3; ++d)
-      lowest += m[d] * (m[d] >= 0 ? node.lo[d] : node.hi[d]);
-    if (lowest >= 0) continue;  // the whole node lies on or beyond the plane
     if (node.count == 0) {
-      stack[top++] = node.first;
-      stack[top++] = node.first + 1;
+      if (behind(nodes_[node.first])) stack[top++] = node.first;
+      if (behind(nodes_[node.first + 1])) stack[top++] = node.first + 1;
       continue;
     }
     for (int s = node.first; s < node.first + node.count; ++s)

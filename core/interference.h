@@ -38,6 +38,20 @@ struct InterferenceHit {
 // Corner k of a box: bit 0 → x hi, bit 1 → y hi, bit 2 → z hi. Box edge e joins these corners.
 std::array<int, 2> boxEdgeCorners(int edge);
 
+// A box placed in the model frame as the queries read it: its six dual planes (boxPlanes, in
+// the order −x, +x, −y, +y, −z, +z), centre, half extents and axes. Made once a part by
+// InterferenceChecker::place, so that a caller's fast path (vertexBehind on one of the planes)
+// and the search share one computation of the planes.
+struct PlacedBox {
+  GripperBox local;                     // the box in its own (gripper) frame
+  Mat3 R = Mat3::Identity();            // gripper → model rotation
+  Vec3 c = Vec3::Zero();                // the gripper frame's origin, model frame
+  std::array<GripperPlane, 6> planes;   // boxPlanes(local, R, c, the checker's diagonal)
+  Vec3 center, half, ext;               // centre (model frame), half extents, AABB half extents
+  Mat3 absR;                            // |R|, entrywise
+  Vec3 lo, hi;                          // the model-frame AABB widened far beyond rounding
+};
+
 class InterferenceChecker {
 public:
   // `mesh`: closed, outward-oriented triangles in the frame the boxes are given in (the model
@@ -47,13 +61,18 @@ public:
   InterferenceChecker(const TriangleMesh& mesh, double diagonal,
                       std::vector<Vec3> hull_duals = {});
 
+  // The box `local` (gripper frame) placed by rotation R and origin c (gripper → model frame).
+  PlacedBox place(const GripperBox& local, const Mat3& R, const Vec3& c) const;
+
   // Does the open box `local` (gripper frame) placed by rotation R and origin c (gripper →
   // model frame) meet the solid's interior? Fills `hit` with the first witness found.
   bool intersects(const GripperBox& local, const Mat3& R, const Vec3& c,
                   InterferenceHit* hit = nullptr) const;
+  bool intersects(const PlacedBox& box, InterferenceHit* hit = nullptr) const;
   // The same without the containment step: does the box's interior meet the surface?
   bool surfaceIntersects(const GripperBox& local, const Mat3& R, const Vec3& c,
                          InterferenceHit* hit = nullptr) const;
+  bool surfaceIntersects(const PlacedBox& box, InterferenceHit* hit = nullptr) const;
   // Is p strictly inside the solid? Ray parity with a fixed skew direction, re-cast in
   // another direction when a ray grazes an edge or vertex. p must not lie on the surface.
   bool contains(const Vec3& p) const;
@@ -65,8 +84,10 @@ public:
   int nodeCount() const { return static_cast<int>(nodes_.size()); }
 
 private:
+  // 32 bytes, two to a cache line: the bounds in float, rounded outward (a node's float box
+  // contains its triangles' double box), so every test on them stays conservative.
   struct Node {
-    double lo[3], hi[3];
+    float center[3], half[3];
     int32_t first;  // leaf: first triangle slot; inner: left child (right = left + 1)
     int32_t count;  // > 0 for a leaf
   };
@@ -78,6 +99,7 @@ private:
   std::vector<int32_t> tri_vid_;       // 3 vertex ids per slot
   std::vector<int32_t> tri_ids_;       // original triangle id per slot
   std::vector<Vec3> hull_duals_;
+  Vec3 lo_ = Vec3::Zero(), hi_ = Vec3::Zero();  // the mesh's exact AABB (containment's reject)
   double diagonal_ = 1;
 };
 

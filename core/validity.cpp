@@ -365,10 +365,10 @@ bool PoseChecker::partInterferes(int part, const GripperBox& box, const Mat3& R,
   // whole object on the far side, clear of the part. This settles the fingers for every hull
   // pair (FPO_ch) and every pair of a convex object, and the palm when no vertex passes it.
   static constexpr int kInnerFace[3] = {5, 1, 0};  // +z, +x, −x
-  const auto planes = boxPlanes(box, R, c, model_.diagonal);
-  if (tree_.vertexBehind(planes[kInnerFace[part]]) < 0) return false;
+  const PlacedBox placed = tree_.place(box, R, c);  // its planes serve both steps
+  if (tree_.vertexBehind(placed.planes[kInnerFace[part]]) < 0) return false;
   InterferenceHit hit;
-  if (!tree_.intersects(box, R, c, &hit)) return false;
+  if (!tree_.intersects(placed, &hit)) return false;
   if (offense) {
     *offense = Offense{};
     offense->part = static_cast<GripperPart>(part);

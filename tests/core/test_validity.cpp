@@ -440,6 +440,69 @@ TEST(Interference, AgreesWithBruteForceSatOracleOnRandomBoxes) {
   EXPECT_LT(hits, total * 4 / 5);
 }
 
+TEST(Interference, FarFromTheOriginTheBoundsStayConservative) {
+  // The tree keeps its node bounds in float, rounded outward. Far from the origin a float step
+  // (1/32 at 3e5) is far larger than the gaps tested here (1e-6, far above double rounding):
+  // penetrations and gaps of 1e-6 must still be told apart, exactly as the oracle does.
+  const Vec3 T(1e5 + 0.3, -2e5 + 0.7, 3e5 + 0.1);
+  // The bump box of bumpModel in its file frame: x ∈ [0, 3] (bump to 3.5 at y ∈ [1, 1.5]), z ∈ [0, 2].
+  TriangleMesh m = prism({{0, 0}, {3, 0}, {3, 1}, {3.5, 1}, {3.5, 1.5}, {3, 1.5}, {3, 3}, {0, 3}}, 2.0);
+  for (auto& p : m.positions) p += T;
+  const InterferenceChecker tree(m, boundingDiagonal(m.positions));
+  const Mat3 I = Mat3::Identity();
+  const double d = 1e-6;
+  // A slab over the top face (z = 2) dipping d into it, then lifted d clear of it.
+  for (const double z0 : {2 - d, 2 + d}) {
+    const GripperBox slab{Vec3(0.5, 0.5, z0), Vec3(1.5, 1.5, z0 + 1)};
+    EXPECT_EQ(tree.intersects(slab, I, T), z0 < 2) << z0;
+    EXPECT_EQ(oracleIntersects(m, slab, I, T), z0 < 2) << z0;
+  }
+  // A bar beside the bump's tip (x = 3.5), reaching d into it and starting d clear of it.
+  for (const double x1 : {3.5 - d, 3.5 + d}) {
+    const GripperBox bar{Vec3(x1, 1.1, 0.5), Vec3(x1 + 1, 1.4, 1.5)};
+    EXPECT_EQ(tree.intersects(bar, I, T), x1 < 3.5) << x1;
+    EXPECT_EQ(oracleIntersects(m, bar, I, T), x1 < 3.5) << x1;
+  }
+  // vertexBehind on a plane d above the bottom (z = 0) finds a bottom vertex; d below, none.
+  for (const double z : {d, -d}) {
+    GripperPlane p;
+    p.normal = Vec3::UnitZ();
+    p.offset = T.z() + z;
+    p.sign = dualSign(p.offset);
+    p.dual = dualPoint(p.normal, p.offset);
+    const int v = tree.vertexBehind(p);
+    if (z > 0) {
+      ASSERT_GE(v, 0);
+      EXPECT_NEAR(m.positions[v].z(), T.z(), 1e-9);
+    } else {
+      EXPECT_EQ(v, -1);
+    }
+  }
+  // Random rotated boxes in and about the part: the tree agrees with the brute-force oracle, and a
+  // box placed once (place) answers as the box given by its pose.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> U(-1, 1);
+  int hits = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const Mat3 R = Eigen::Quaterniond(Eigen::Vector4d(U(rng), U(rng), U(rng), U(rng)).normalized()).toRotationMatrix();
+    const Vec3 h(0.05 + 0.3 * std::abs(U(rng)), 0.05 + 0.3 * std::abs(U(rng)), 0.05 + std::abs(U(rng)));
+    const Vec3 c = T + Vec3(1.75 + 3 * U(rng), 1.5 + 2.6 * U(rng), 1 + 2 * U(rng));
+    const GripperBox box{-h, h};
+    const bool ref = oracleIntersects(m, box, R, c);
+    EXPECT_EQ(tree.intersects(box, R, c), ref) << k;
+    const PlacedBox placed = tree.place(box, R, c);
+    EXPECT_EQ(tree.intersects(placed), ref) << k;
+    const auto planes = boxPlanes(box, R, c, boundingDiagonal(m.positions));
+    for (int f = 0; f < 6; ++f) {
+      EXPECT_EQ(placed.planes[f].offset, planes[f].offset);
+      EXPECT_EQ(placed.planes[f].dual, planes[f].dual);
+    }
+    hits += ref;
+  }
+  EXPECT_GT(hits, 400);
+  EXPECT_LT(hits, 1600);
+}
+
 TEST(Interference, GripperBodyTest693MatchesThePartBoxes) {
   // With finger_width == palm_width the body is exactly G_o − G_i: (6.9.3) on the signed dual
   // models must agree with "inside one of the three part boxes", also when a gripper plane
