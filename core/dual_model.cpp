@@ -122,7 +122,7 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
   // A surface with no reflex edge between its triangles may be convex: its hull then comes from
   // its own faces (decided after step 3), and qhull runs only when that fails.
   const HullOptions hopt{tol.coplanar_angle, tol.coplanar_offset};  // the raised offset
-  const HalfEdges he = matchHalfEdges(fm.triangles, nv);
+  HalfEdges he = matchHalfEdges(fm.triangles, nv);
   if (he.defects.count() > 0) throw Error("mesh is not closed (internal)");  // prepareMesh's promise
   const bool maybe_convex = noReflexEdge(fm, he.twin, off_tol);
   constexpr int kParallelHullVertices = 2000;
@@ -137,11 +137,11 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
   const std::vector<PlaneFit>& plane = faces.plane;
 
   // ---- 2. Vertex table (§3.1.2).
-  const VertexTable vtable = vertexTable(fm, he, faces);
+  VertexTable vtable = vertexTable(fm, he, faces);
 
   // ---- 3. Boundary loops and model vertices (§3.1.2).
-  const FaceLoops loops = boundaryLoops(fm, he.twin, faces);
-  const ModelVertices mv = modelVertices(fm, vtable, loops);
+  FaceLoops loops = boundaryLoops(fm, he.twin, faces);
+  ModelVertices mv = modelVertices(fm, vtable, loops);
   model.dropped_boundary_points = mv.dropped;
 
   // ---- 4. Origin (§3.2): the volume centroid, moved when a face plane passes too close;
@@ -216,10 +216,21 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
   // ---- 7. Everything into the model frame: mesh, face table, vertex table.
   model.mesh.positions.resize(nv);
   for (int v = 0; v < nv; ++v) model.mesh.positions[v] = model.frame.toModel(fm.positions[v]);
-  model.mesh.triangles = fm.triangles;
-  model.triangle_face = faces.tri_face;
   model.faces = modelFaces(fm, he.twin, faces, loops, mv, R, origin);
+  // The last reads of the centred triangles and of the faces' triangle map: moved, not copied
+  // (12 and 4 MB of fresh pages at a million triangles).
+  model.mesh.triangles = std::move(centred.triangles);
+  model.triangle_face = std::move(faces.tri_face);
   model.vertices = modelVertexTable(model.mesh.positions, vtable, mv);
+  // Steps 1–3's tables are not read below: released before the edges and the hull placement,
+  // where the build's memory peaks.
+  const double merge_margin = faces.decision_margin;
+  faces = PlanarFaces{};
+  he = HalfEdges{};
+  vtable = VertexTable{};
+  loops = FaceLoops{};
+  mv = ModelVertices{};
+  centred = TriangleMesh{};
 
   // ---- 8. Edges (§3.1.2).
   model.edges = modelEdges(model.faces, model.vertices);
@@ -228,7 +239,7 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
 
   // ---- 9. Hull in the model frame and the on-hull flags in the dual domain (§5.6.2, (7.1.6)).
   placeHull(model, std::move(hull_file), rest, origin);
-  model.decision_margin = std::min(faces.decision_margin, diag);  // no decision at all: nothing to turn
+  model.decision_margin = std::min(merge_margin, diag);  // no decision at all: nothing to turn
   model.feature_size = diag;
   for (const Edge& e : model.edges)
     model.feature_size = std::min(

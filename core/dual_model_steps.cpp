@@ -566,7 +566,13 @@ std::vector<Vertex> modelVertexTable(const std::vector<Vec3>& model_positions, c
 
 // ---- 8. Edges (§3.1.2).
 std::vector<Edge> modelEdges(const std::vector<Face>& faces, const std::vector<Vertex>& vertices) {
+  // Counted first: a growing array would hold two copies at the build's peak.
+  size_t count = 0;
+  for (int f = 0; f < int(faces.size()); ++f)
+    for (const auto& nbrs : faces[f].neighbors)
+      for (int g : nbrs) count += g >= f;
   std::vector<Edge> edges;
+  edges.reserve(count);
   for (int f = 0; f < int(faces.size()); ++f) {
     const Face& F = faces[f];
     for (size_t l = 0; l < F.loops.size(); ++l)

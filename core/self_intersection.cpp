@@ -251,6 +251,29 @@ struct Node {
 constexpr int kLeaf = 4;
 constexpr unsigned kAllSlots = (1u << kLeaf) - 1;
 
+// The number of nodes of the median-split hierarchy over n ≥ 1 triangles (a node of more than
+// kLeaf splits into ⌊n/2⌋ and ⌈n/2⌉), so that the node array is reserved once: growing it would
+// copy every node built so far and hold both copies (about 100 MB each at a million triangles).
+// Each depth has at most two node sizes, so the count is a few steps a level.
+std::size_t hierarchyNodeCount(int n) {
+  std::vector<std::pair<int, std::size_t>> level{{n, 1}}, next;  // (size, how many)
+  std::size_t total = 0;
+  while (!level.empty()) {
+    next.clear();
+    for (const auto& [size, count] : level) {
+      total += count;
+      if (size <= kLeaf) continue;
+      for (const int half : {size / 2, size - size / 2}) {
+        auto it = std::find_if(next.begin(), next.end(), [half](const auto& e) { return e.first == half; });
+        if (it == next.end()) next.emplace_back(half, count);
+        else it->second += count;
+      }
+    }
+    level.swap(next);
+  }
+  return total;
+}
+
 // A node pair of the hierarchy still to search; `mask`: the slots of a (when a leaf) whose
 // triangles may still meet something below b.
 struct Task {
@@ -666,8 +689,10 @@ private:
     const int nt = int(boxes_.size());
     std::vector<Item> items(static_cast<size_t>(nt));
     for (int t = 0; t < nt; ++t) items[size_t(t)] = Item{boxes_[size_t(t)].lo + boxes_[size_t(t)].hi, t};
-    nodes_.reserve(size_t(2 * nt / kLeaf + 2));
-    if (nt > 0) build(items, 0, nt);
+    if (nt > 0) {
+      nodes_.reserve(hierarchyNodeCount(nt));
+      build(items, 0, nt);
+    }
   }
 
   // One step of the search of task t: either pushes the node pairs below it onto `out`, or
