@@ -17,7 +17,10 @@
 // The origin runs (the Fig. 1 object and a generated ~100 k-face sphere) come first;
 // `--origin` runs only them.
 //
-//   bench_viewer [--frames N] [--size WxH] [--keep] [--origin]
+//   bench_viewer [--frames N] [--size WxH] [--keep] [--origin] [--binary PATH] [--only NAME]
+//
+// --binary runs another build's dualgrasp (A/B comparisons in one run: alternate the two);
+// --only runs the models whose name contains NAME (fig1, ADIS, rocker, sphere 1M, 200k, 100k).
 #include <numbers>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -77,12 +80,16 @@ struct Row {
 
 // Runs the viewer on a script; returns the parsed `bench` lines (empty on failure, with the
 // output printed).
+std::string binary = DUALGRASP_BINARY;  // --binary
+std::string only;                       // --only
+
 std::vector<Row> runViewer(const std::string& model_name, const std::string& args, const std::string& script,
                            const fs::path& dir, const std::string& size, const std::string& note = "") {
+  if (!only.empty() && (model_name + " " + note).find(only) == std::string::npos) return {};
   static int n = 0;
   const fs::path s = dir / ("script" + std::to_string(n++) + ".txt");
   std::ofstream(s) << script;
-  const std::string cmd = std::string("'") + DUALGRASP_BINARY + "' view --no-settings --size " + size + " " + args +
+  const std::string cmd = "'" + binary + "' view --no-settings --size " + size + " " + args +
                           " --script '" + s.string() + "' 2>&1";
   std::vector<Row> rows;
   std::string all;
@@ -121,8 +128,10 @@ int main(int argc, char** argv) {
     else if (a == "--size" && i + 1 < argc) size = argv[++i];
     else if (a == "--keep") keep = true;
     else if (a == "--origin") origin_only = true;
+    else if (a == "--binary" && i + 1 < argc) binary = argv[++i];
+    else if (a == "--only" && i + 1 < argc) only = argv[++i];
     else {
-      std::fprintf(stderr, "usage: bench_viewer [--frames N] [--size WxH] [--keep] [--origin]\n");
+      std::fprintf(stderr, "usage: bench_viewer [--frames N] [--size WxH] [--keep] [--origin] [--binary PATH] [--only NAME]\n");
       return 2;
     }
   }
@@ -151,16 +160,16 @@ int main(int argc, char** argv) {
   add(runViewer("sphere 100k faces (generated)", "",
                 "open " + origin_part + "\nwait-frames 5\nbench-frames " + f + " origin\nbench-frames " + f + " orbit\nquit\n", dir,
                 size));
-  std::printf("\n| model | faces | frames | median ms | p95 ms | max ms | origin updates shown | re-dualize ms each |\n");
-  std::printf("|---|---:|---|---:|---:|---:|---:|---:|\n");
+  std::printf("\n| model | faces | frames | median ms | p95 ms | max ms | view renders | origin updates shown | re-dualize ms each | of which dual scene, FPO counts |\n");
+  std::printf("|---|---:|---|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const Row& r : rows) {
     auto g = [&](const char* k) {
       auto it = r.kv.find(k);
       return it == r.kv.end() ? std::string("?") : it->second;
     };
-    std::printf("| %s | %s | %s | %s | %s | %s | %s | %s |\n", r.model.c_str(), g("faces").c_str(), r.mode.c_str(),
-                g("median_ms").c_str(), g("p95_ms").c_str(), g("max_ms").c_str(), g("origin_updates").c_str(),
-                g("origin_ms").c_str());
+    std::printf("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s, %s |\n", r.model.c_str(), g("faces").c_str(), r.mode.c_str(),
+                g("median_ms").c_str(), g("p95_ms").c_str(), g("max_ms").c_str(), g("view_renders").c_str(),
+                g("origin_updates").c_str(), g("origin_ms").c_str(), g("origin_scene_ms").c_str(), g("origin_counts_ms").c_str());
   }
   if (origin_only) {
     if (!keep) fs::remove_all(dir);

@@ -2,6 +2,7 @@
 
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
@@ -126,6 +127,11 @@ void upload(GpuScene::Buffer& b, const std::vector<T>& data) {
 
 void uploadTriangles(GpuScene::Buffer& b, const std::vector<TriangleVertex>& v) {
   upload(b, v);
+  for (size_t i = 0; i < v.size(); ++i) {
+    const Eigen::Vector3f p(v[i].position[0], v[i].position[1], v[i].position[2]);
+    b.lo = i ? Eigen::Vector3f(b.lo.cwiseMin(p)) : p;
+    b.hi = i ? Eigen::Vector3f(b.hi.cwiseMax(p)) : p;
+  }
   const size_t s = sizeof(TriangleVertex);
   attrib(0, 3, s, offsetof(TriangleVertex, position), false, 0);
   attrib(1, 3, s, offsetof(TriangleVertex, normal), false, 0);
@@ -340,6 +346,14 @@ struct Renderer::Impl {
   }
 
   int width = 0, height = 0, samples = 0;
+  // What the last frame drew, for ViewDraw::keep.
+  struct Last {
+    bool valid = false, id_pass = false;
+    Color background{};
+    std::vector<std::array<int, 4>> viewports;
+    std::vector<std::vector<TextItem>> text;  // per draw
+    std::vector<ViewPanel> panels;            // per draw
+  } last;
   GLuint ms_fbo = 0, ms_color = 0, ms_depth = 0;
   // Weighted blended OIT runs single-sampled (its own depth, copied from the multisampled one):
   // translucent surfaces are faint, so their edges need no MSAA, and a software rasterizer then
@@ -394,6 +408,7 @@ struct Renderer::Impl {
   void ensureTargets(int w, int h, int s) {
     if (w == width && h == height && s == samples) return;
     freeTargets();
+    last.valid = false;
     width = w, height = h, samples = s;
     // One sample means a plain buffer: a multisample request for 1 may get the driver's smallest
     // real sample count (4 on llvmpipe).
@@ -587,6 +602,39 @@ struct Renderer::Impl {
     glDepthFunc(GL_LESS);
   }
 
+  struct Rect {  // GL window pixels (origin bottom left), [x0, x1) × [y0, y1)
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  };
+  // The pixels of view d that triangles inside b's bounding box can cover: its eight corners
+  // projected, widened by two pixels, within the viewport (all of it when a corner lies behind
+  // the eye). False when that is empty. Pixels outside it receive no translucent fragment, so
+  // the translucent pass done only inside it draws the same image.
+  bool translucentRect(const ViewDraw& d, const GpuScene::Buffer& b, Rect& out) const {
+    const int vy = height - d.viewport.y - d.viewport.height;
+    out = {d.viewport.x, vy, d.viewport.x + d.viewport.width, vy + d.viewport.height};
+    const float aspect = float(d.viewport.width) / float(std::max(d.viewport.height, 1));
+    const Eigen::Matrix4f pv = d.camera.projection(aspect) * d.camera.view();
+    double x0 = 1e30, y0 = 1e30, x1 = -1e30, y1 = -1e30;
+    for (int k = 0; k < 8; ++k) {
+      const Eigen::Vector4f c = pv * Eigen::Vector4f(k & 1 ? b.hi.x() : b.lo.x(), k & 2 ? b.hi.y() : b.lo.y(),
+                                                     k & 4 ? b.hi.z() : b.lo.z(), 1.0f);
+      if (!(c.w() > 1e-6f * std::max(1.0f, c.head<3>().cwiseAbs().maxCoeff()))) return true;
+      const double nx = c.x() / c.w(), ny = c.y() / c.w();
+      x0 = std::min(x0, nx), x1 = std::max(x1, nx), y0 = std::min(y0, ny), y1 = std::max(y1, ny);
+    }
+    auto px = [&](double n, int origin, int size) { return origin + (n * 0.5 + 0.5) * size; };
+    const double fx0 = std::floor(px(x0, d.viewport.x, d.viewport.width)) - 2,
+                 fx1 = std::ceil(px(x1, d.viewport.x, d.viewport.width)) + 2,
+                 fy0 = std::floor(px(y0, vy, d.viewport.height)) - 2,
+                 fy1 = std::ceil(px(y1, vy, d.viewport.height)) + 2;
+    if (!(std::isfinite(fx0) && std::isfinite(fx1) && std::isfinite(fy0) && std::isfinite(fy1))) return true;
+    out.x0 = int(std::clamp(fx0, double(out.x0), double(out.x1)));
+    out.x1 = int(std::clamp(fx1, double(out.x0), double(out.x1)));
+    out.y0 = int(std::clamp(fy0, double(out.y0), double(out.y1)));
+    out.y1 = int(std::clamp(fy1, double(out.y0), double(out.y1)));
+    return out.x1 > out.x0 && out.y1 > out.y0;
+  }
+
   void colorPass(const ViewDraw& d) {
     const GpuScene& g = *d.gpu;
     glEnable(GL_DEPTH_TEST);
@@ -602,13 +650,14 @@ struct Renderer::Impl {
     mark("colour: lines");
     drawPoints(color.point, d, g.points);
     mark("colour: points");
-    if (g.translucent.count) {
-      // The opaque depth, resolved to one sample, within this view (the scissor limits the blit).
-      const int vy = height - d.viewport.y - d.viewport.height;
+    Rect oit;
+    if (g.translucent.count && translucentRect(d, g.translucent, oit)) {
+      // The opaque depth, resolved to one sample, where the translucent triangles can land;
+      // the clears and the composite below are limited to that rectangle too (the scissor).
+      glScissor(oit.x0, oit.y0, oit.x1 - oit.x0, oit.y1 - oit.y0);
       glBindFramebuffer(GL_READ_FRAMEBUFFER, ms_fbo);
       glBindFramebuffer(GL_DRAW_FRAMEBUFFER, oit_fbo);
-      glBlitFramebuffer(d.viewport.x, vy, d.viewport.x + d.viewport.width, vy + d.viewport.height,
-                        d.viewport.x, vy, d.viewport.x + d.viewport.width, vy + d.viewport.height,
+      glBlitFramebuffer(oit.x0, oit.y0, oit.x1, oit.y1, oit.x0, oit.y0, oit.x1, oit.y1,
                         GL_DEPTH_BUFFER_BIT, GL_NEAREST);
       glBindFramebuffer(GL_FRAMEBUFFER, oit_fbo);
       const float zero[4] = {0, 0, 0, 0}, one[4] = {0, 0, 0, 1};
@@ -636,6 +685,7 @@ struct Renderer::Impl {
       glDisable(GL_BLEND);
       glEnable(GL_DEPTH_TEST);
       glDepthMask(GL_TRUE);
+      setViewport(d.viewport);
     }
     glDisable(GL_DEPTH_TEST);
     drawLines(color.line, d, g.xray_lines);
@@ -775,17 +825,57 @@ Frame Renderer::render(const std::vector<ViewDraw>& views, const FrameOptions& o
   glEnable(GL_SCISSOR_TEST);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
 
+  // Which draws keep the last frame's pixels (ViewDraw::keep): all draws of their viewport
+  // must keep, and the targets must hold exactly what the last frame left in them.
+  auto vpKey = [](const Viewport& v) { return std::array<int, 4>{v.x, v.y, v.width, v.height}; };
+  std::vector<std::array<int, 4>> viewports;
+  for (const ViewDraw& d : views) viewports.push_back(vpKey(d.viewport));
+  const bool same_targets = m.last.valid && m.last.id_pass == o.id_pass && m.last.background == o.background &&
+                            m.last.viewports == viewports && m.last.text.size() == views.size();
+  std::vector<char> kept(views.size(), 0);
+  bool any_kept = false;
+  if (same_targets) {
+    for (size_t i = 0; i < views.size(); ++i) {
+      kept[i] = views[i].keep;
+      for (size_t j = 0; j < views.size(); ++j)
+        if (viewports[j] == viewports[i] && !views[j].keep) kept[i] = 0;
+      any_kept |= kept[i] != 0;
+    }
+  }
+  m.last.valid = false;  // until this frame is done
+  // The clears: the whole image, or only the viewports drawn again when some are kept (the
+  // rest of the image keeps the last frame's clear colour, which nothing draws over).
+  auto clearDrawn = [&](const std::function<void()>& clear) {
+    if (!any_kept) {
+      glScissor(0, 0, o.width, o.height);
+      clear();
+      return;
+    }
+    std::vector<std::array<int, 4>> done;
+    for (size_t i = 0; i < views.size(); ++i) {
+      if (kept[i] || std::find(done.begin(), done.end(), viewports[i]) != done.end()) continue;
+      done.push_back(viewports[i]);
+      m.setViewport(views[i].viewport);
+      clear();
+    }
+    glViewport(0, 0, o.width, o.height);
+    glScissor(0, 0, o.width, o.height);
+  };
+
   if (o.id_pass) {
     glBindFramebuffer(GL_FRAMEBUFFER, m.id_fbo);
     glViewport(0, 0, o.width, o.height);
     glScissor(0, 0, o.width, o.height);
-    const GLuint zero[4] = {0, 0, 0, 0};
-    glClearBufferuiv(GL_COLOR, 0, zero);
-    glClearBufferfi(GL_DEPTH_STENCIL, 0, 1.0f, 0);
+    clearDrawn([] {
+      const GLuint zero[4] = {0, 0, 0, 0};
+      glClearBufferuiv(GL_COLOR, 0, zero);
+      glClearBufferfi(GL_DEPTH_STENCIL, 0, 1.0f, 0);
+    });
     m.mark("id: clear");
-    for (const ViewDraw& d : views) {
-      m.setViewport(d.viewport);
-      m.idPass(d);
+    for (size_t i = 0; i < views.size(); ++i) {
+      if (kept[i]) continue;
+      m.setViewport(views[i].viewport);
+      m.idPass(views[i]);
     }
     frame.ids.width = o.width;
     frame.ids.height = o.height;
@@ -806,12 +896,24 @@ Frame Renderer::render(const std::vector<ViewDraw>& views, const FrameOptions& o
   glClearStencil(0);
   glStencilMask(0xff);
   glDepthMask(GL_TRUE);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+  clearDrawn([] { glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT); });
   m.mark("colour: clear");
+  std::vector<std::vector<TextItem>> text(views.size());
+  std::vector<ViewPanel> panels(views.size());
   for (size_t i = 0; i < views.size(); ++i) {
-    m.setViewport(views[i].viewport);
-    m.colorPass(views[i]);
-    m.overlayPass(views[i], frame.views[i], o.id_pass ? &frame.ids : nullptr, o, frame, int(i));
+    if (kept[i]) {
+      text[i] = m.last.text[i];
+      panels[i] = m.last.panels[i];
+    } else {
+      m.setViewport(views[i].viewport);
+      m.colorPass(views[i]);
+      Frame one;
+      m.overlayPass(views[i], frame.views[i], o.id_pass ? &frame.ids : nullptr, o, one, int(i));
+      text[i] = std::move(one.text);
+      panels[i] = one.panels.at(0);
+    }
+    frame.text.insert(frame.text.end(), text[i].begin(), text[i].end());
+    frame.panels.push_back(panels[i]);
   }
   glViewport(0, 0, o.width, o.height);
   glScissor(0, 0, o.width, o.height);
@@ -842,6 +944,9 @@ Frame Renderer::render(const std::vector<ViewDraw>& views, const FrameOptions& o
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   GLenum err = glGetError();
   if (err != GL_NO_ERROR) throw Error("OpenGL", "error 0x" + std::to_string(err) + " while rendering");
+  // ImGui drawn into the multisampled image (before_resolve) is not any view's: the next frame
+  // draws everything again.
+  m.last = {!before_resolve, o.id_pass, o.background, std::move(viewports), std::move(text), std::move(panels)};
   return frame;
 }
 

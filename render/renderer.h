@@ -38,6 +38,9 @@ public:
   struct Buffer {
     unsigned vao = 0, vbo = 0;
     int count = 0;
+    // The vertices' bounding box in the scene's space (empty when count is 0): the translucent
+    // pass limits its full-view work (depth copy, clears, composite) to where it projects.
+    Eigen::Vector3f lo = Eigen::Vector3f::Zero(), hi = Eigen::Vector3f::Zero();
   };
   // Lines and points are pulled by the vertex shader from buffer textures (six vertices per
   // instance, instance = gl_VertexID / 6) rather than drawn instanced: software rasterizers
@@ -79,6 +82,12 @@ struct ViewDraw {
   const GpuScene* gpu = nullptr;
   Camera camera;
   Viewport viewport;
+  // The caller's promise that this draw would give the pixels it gave in the last frame (same
+  // scene, buffers and camera): its viewport is then left as the last frame drew it, colour and
+  // IDs, and its text and panel are the last frame's. Honoured only when every draw in that
+  // viewport keeps and the last frame had the same size, samples, background, ID pass and
+  // draws at the same viewports, without before_resolve; otherwise the view is drawn.
+  bool keep = false;
 };
 
 // A piece of text the frame drew, in image pixels (tests check that none is clipped or

@@ -70,4 +70,21 @@ void addPolygonFan(std::vector<TriangleVertex>& out, const std::vector<Vec3>& po
     addTriangle(out, c, polygon[i], polygon[(i + 1) % polygon.size()], color, id);
 }
 
+void translateScene(Scene& s, const Vec3& offset) {
+  const float o[3] = {float(offset.x()), float(offset.y()), float(offset.z())};
+  auto move = [&](float* p) {
+    for (int j = 0; j < 3; ++j) p[j] += o[j];
+  };
+  for (auto* tris : {&s.opaque, &s.translucent})
+    for (TriangleVertex& v : *tris) move(v.position);
+  for (Decal& d : s.decals)
+    for (auto& loop : d.loops)
+      for (Vec3& p : loop) p += offset;
+  for (auto* lines : {&s.lines, &s.xray_lines})
+    for (LineInstance& l : *lines) move(l.a), move(l.b);
+  for (auto* points : {&s.points, &s.xray_points})
+    for (PointInstance& p : *points) move(p.center);
+  for (Label& l : s.labels) l.position += offset;
+}
+
 }  // namespace dg::render

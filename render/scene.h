@@ -91,6 +91,9 @@ void addLine(std::vector<LineInstance>& out, const Vec3& a, const Vec3& b, const
              float width, std::uint32_t id);
 void addPoint(std::vector<PointInstance>& out, const Vec3& p, const Color& color, float radius,
               std::uint32_t id);
+// Adds `offset` to every position of the scene (triangles, decals, lines, points, labels):
+// the same drawing in a frame whose origin sits at −offset. Normals and sizes stay.
+void translateScene(Scene& scene, const Vec3& offset);
 // Convex or star-shaped polygon as a fan around its centroid (translucent dual faces).
 void addPolygonFan(std::vector<TriangleVertex>& out, const std::vector<Vec3>& polygon,
                    const Color& color, std::uint32_t id);

@@ -64,13 +64,15 @@ void Viewer::pollOrigin() {
     // Outcomes for an older model (a load or a rebuild came in between) are dropped.
     if (out->request.base == origin_base_ && out->request.serial > origin_applied_serial_) applyOrigin(std::move(*out));
   }
+  // The drag is over: the real view's axes and table follow the origin (one full rebuild).
+  if (real_kept_ && !origin_drag_ && !origin_job_.busy() && !scenes_dirty_) scenes_dirty_ = true, dual_only_ = false;
 }
 
 void Viewer::applyOrigin(OriginOutcome out) {
   origin_applied_serial_ = out.request.serial;
   origin_last_ms_ = out.ms;
   ++origin_updates_;
-  if (bench_) bench_->origin_ms += out.ms;
+  if (bench_) bench_->origin_ms += out.ms, bench_->origin_scene_ms += out.scene_ms, bench_->origin_counts_ms += out.counts_ms;
   if (!out.model) {
     // The previous origin stays; the line says why, in the file's unit.
     origin_message_ = withoutSource(out.error, origin_base_ ? origin_base_->source : "");
@@ -80,27 +82,43 @@ void Viewer::applyOrigin(OriginOutcome out) {
   // The model frame moves with the origin (its axes stay): the real view's camera moves with
   // it, so the part stays where it is on screen and only the origin marker moves.
   const Vec3 shift = model_->frame.toModel(out.model->frame.origin_in_file);
-  views_[0].target -= shift;
   model_options_.origin_in_file = out.request.origin_in_file;
   model_ = std::move(out.model);
-  pair_counts_ = out.counts;
-  pair_counts_model_ = model_.get();
-  pair_counts_gripper_ = gripperKey(out.request.gripper);
+  if (out.counts) {
+    pair_counts_ = out.counts;
+    pair_counts_model_ = model_.get();
+    pair_counts_gripper_ = gripperKey(out.request.gripper);
+  }  // else the last counts stay shown, marked as updating, until the latest origin's land
   // The plan was made with the old signs (FPO_d, (7.1.10)): it is dropped, as for a new model;
   // faces, vertices and edges keep their ids, so hover and selection stay.
+  const bool had_plan = plan_.has_value();  // the real scene may show its overlay
   dropPlanAndTables();
-  if (out.scenes && out.request.scenes == settings_.display) {
-    prebuilt_ = std::move(out.scenes);
-    prebuilt_model_ = model_;
-    prebuilt_toggles_ = *out.request.scenes;
-  }
   scenes_dirty_ = pose_dirty_ = true;
+  if (out.dual_scene && out.request.scenes == settings_.display && origin_drag_ && !had_plan && views_[0].gpu) {
+    // A drag on a large model: the real view stays as it is, in its own frame (real_offset_).
+    real_kept_ = true;
+    real_offset_ += shift;
+    dual_only_ = true;
+    prebuilt_dual_ = std::move(out.dual_scene);
+    prebuilt_dual_model_ = model_;
+    prebuilt_dual_toggles_ = *out.request.scenes;
+  } else {
+    views_[0].target -= shift;
+    if (out.dual_scene && out.request.scenes == settings_.display) {
+      prebuilt_dual_ = std::move(out.dual_scene);
+      prebuilt_dual_model_ = model_;
+      prebuilt_dual_toggles_ = *out.request.scenes;
+    }
+  }
 }
 
 const PairSetCounts* Viewer::pairCounts() {
   if (!model_) return nullptr;
   const std::vector<double> g = gripperKey(gripper_);
   if (pair_counts_ && pair_counts_model_ == model_.get() && pair_counts_gripper_ == g) return &*pair_counts_;
+  // A drag's worker brings the latest origin's counts with its last outcome: meanwhile the
+  // last ones stay (the panel marks them as updating) instead of stalling the frame.
+  if (pair_counts_ && pair_counts_gripper_ == g && origin_job_.busy()) return &*pair_counts_;
   // Only when the model, its origin or the gripper changed: suitablePairs is O(faces) but not free.
   pair_counts_ = countPairSets(*model_, gripper_);
   pair_counts_model_ = model_.get();
@@ -114,7 +132,9 @@ std::optional<std::array<double, 2>> Viewer::originOnScreen() const {
   if (!model_) return std::nullopt;
   const auto& r = views_[0].rect;
   const render::Camera c = camera(0);
-  const Eigen::Vector4f clip = c.projection(double(r[2]) / std::max(r[3], 1.0f)) * c.view() * Eigen::Vector4f(0, 0, 0, 1);
+  // The model frame's origin, in the real scene's frame (real_offset_, 0 unless kept over a drag).
+  const Eigen::Vector4f o(float(real_offset_.x()), float(real_offset_.y()), float(real_offset_.z()), 1.0f);
+  const Eigen::Vector4f clip = c.projection(double(r[2]) / std::max(r[3], 1.0f)) * c.view() * o;
   if (clip.w() <= 0) return std::nullopt;  // behind the eye
   const double x = r[0] + 0.5 * (clip.x() / clip.w() + 1) * r[2], y = r[1] + 0.5 * (1 - clip.y() / clip.w()) * r[3];
   if (x < r[0] || x > r[0] + r[2] || y < r[1] || y > r[1] + r[3]) return std::nullopt;
@@ -136,7 +156,8 @@ void Viewer::startOriginDrag(double x, double y) {
   d.right = model_->frame.directionToFile(V.block<1, 3>(0, 0).transpose().cast<double>());
   d.up = model_->frame.directionToFile(V.block<1, 3>(1, 0).transpose().cast<double>());
   // Length of a pixel at the origin's depth (the origin is the model frame's 0).
-  const double depth = c.orthographic ? c.distance : std::max(1e-9, double(-(V * Eigen::Vector4f(0, 0, 0, 1)).z()));
+  const Eigen::Vector4f o(float(real_offset_.x()), float(real_offset_.y()), float(real_offset_.z()), 1.0f);
+  const double depth = c.orthographic ? c.distance : std::max(1e-9, double(-(V * o).z()));
   d.per_px = 2 * depth * std::tan(0.5 * c.fov_y_deg * std::numbers::pi / 180.0) / std::max(r[3], 1.0f);
   origin_drag_ = d;
 }

@@ -12,8 +12,11 @@
 
 namespace dg::viewer {
 
-OriginOutcome computeOrigin(const OriginRequest& r, std::shared_ptr<DualModel> reuse) {
-  const auto t0 = std::chrono::steady_clock::now();
+OriginOutcome computeOrigin(const OriginRequest& r, std::shared_ptr<DualModel> reuse,
+                            const std::function<bool()>& skip_counts) {
+  using clock = std::chrono::steady_clock;
+  auto ms = [](clock::time_point a, clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+  const auto t0 = clock::now();
   OriginOutcome out;
   out.request = r;
   try {
@@ -21,18 +24,18 @@ OriginOutcome computeOrigin(const OriginRequest& r, std::shared_ptr<DualModel> r
     // their own allocations): a model no one else holds any more is moved on in place instead.
     std::shared_ptr<DualModel> m = reuse ? std::move(reuse) : std::make_shared<DualModel>(*r.base);
     moveDualizationOrigin(*m, r.origin_in_file, r.unit);
-    if (r.scenes) {
-      auto sc = std::make_shared<std::array<render::Scene, 2>>();
-      (*sc)[0] = render::buildRealScene(*m, {}, realSceneOptions(*r.scenes));
-      (*sc)[1] = render::buildDualScene(*m, {}, dualSceneOptions(*r.scenes));
-      out.scenes = std::move(sc);
-    }
-    out.counts = countPairSets(*m, r.gripper);
+    const auto t1 = clock::now();
+    out.move_ms = ms(t0, t1);
+    if (r.scenes) out.dual_scene = std::make_shared<render::Scene>(render::buildDualScene(*m, {}, dualSceneOptions(*r.scenes)));
+    const auto t2 = clock::now();
+    out.scene_ms = ms(t1, t2);
+    if (!skip_counts || !skip_counts()) out.counts = countPairSets(*m, r.gripper);
+    out.counts_ms = ms(t2, clock::now());
     out.model = std::move(m);
   } catch (const std::exception& e) {
     out.error = e.what();
   }
-  out.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  out.ms = ms(t0, clock::now());
   return out;
 }
 
@@ -66,7 +69,7 @@ std::optional<OriginOutcome> OriginJob::take() {
 
 bool OriginJob::busy() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return working_ || waiting_.has_value();
+  return working_ || waiting_.has_value() || done_.has_value();
 }
 
 void OriginJob::loop(std::stop_token stop) {
@@ -86,7 +89,12 @@ void OriginJob::loop(std::stop_token stop) {
     for (const Pooled& p : pool_)
       if (p.model.use_count() == 1) reuse = p.model;
     if (!reuse && pool_.size() >= 3) pool_.erase(pool_.begin());
-    OriginOutcome out = computeOrigin(r, reuse);
+    // The FPO counts (suitablePairs, about half the work on a large model) only for the
+    // latest origin: while a newer request waits, this outcome goes without them.
+    OriginOutcome out = computeOrigin(r, reuse, [&] {
+      std::lock_guard<std::mutex> l(mutex_);
+      return waiting_.has_value();
+    });
     if (out.model && !reuse) pool_.push_back({r.base, std::const_pointer_cast<DualModel>(out.model)});
     lock.lock();
     working_ = false;

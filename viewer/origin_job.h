@@ -6,6 +6,7 @@
 // request wins and the ones in between are never computed (a drag sends one per frame).
 #include <array>
 #include <condition_variable>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -28,23 +29,29 @@ struct OriginRequest {
   std::optional<Vec3> origin_in_file;     // nullopt: the volume centroid (moved off a plane)
   std::string unit;                       // for the refusal's line
   GripperParams gripper;                  // for the FPO counts
-  std::optional<DisplayToggles> scenes;   // build the scenes for these toggles
+  // Build the dual scene for these toggles. Only the dual one: the real view's geometry does not
+  // depend on the origin (it translates with the model frame), so the viewer keeps it.
+  std::optional<DisplayToggles> scenes;
   long long serial = 0;                   // the caller's count, to tell outcomes apart
 };
 struct OriginOutcome {
   OriginRequest request;
   std::shared_ptr<const DualModel> model;  // null when the origin was refused
-  PairSetCounts counts;
-  std::shared_ptr<std::array<render::Scene, 2>> scenes;  // real, dual (when requested)
-  std::string error;                       // the refusal (dg::Error text)
-  double ms = 0;                           // the work, wall clock
+  // The FPO counts; absent when skip_counts said a newer request waits (a drag: the counts of
+  // the latest origin come with the last outcome).
+  std::optional<PairSetCounts> counts;
+  std::shared_ptr<render::Scene> dual_scene;  // when requested
+  std::string error;                          // the refusal (dg::Error text)
+  double ms = 0;                              // the work, wall clock
+  double move_ms = 0, scene_ms = 0, counts_ms = 0;  // its steps
 };
 
 // The work itself, on whichever thread calls it: a copy of the base (or `reuse`, a model made
 // from the same base that no one else holds, moved on in place: rounding then adds up by about
-// one ulp of the offsets per move), moveDualizationOrigin, the scenes when requested, and
-// suitablePairs.
-OriginOutcome computeOrigin(const OriginRequest& request, std::shared_ptr<DualModel> reuse = nullptr);
+// one ulp of the offsets per move), moveDualizationOrigin, the dual scene when requested, and
+// suitablePairs unless `skip_counts` returns true when asked (after the scene).
+OriginOutcome computeOrigin(const OriginRequest& request, std::shared_ptr<DualModel> reuse = nullptr,
+                            const std::function<bool()>& skip_counts = {});
 
 class OriginJob {
 public:
@@ -59,7 +66,7 @@ public:
   void cancel();                       // drops the waiting request and any finished outcome
   // The newest finished outcome not taken yet (an older one is dropped when a newer lands).
   std::optional<OriginOutcome> take();
-  bool busy() const;                   // a request waits or is being computed
+  bool busy() const;                   // a request waits, is being computed or is not taken yet
 
 private:
   void loop(std::stop_token stop);

@@ -698,7 +698,8 @@ void Viewer::panelOrigin() {
   // Only a move the clearance rule made itself is reported as one.
   if (m.frame.origin_shift > 0)
     ImGui::TextColored(kDim, "centroid too close to a face plane: moved %.3g %s", m.frame.origin_shift, settings_.unit.c_str());
-  if (const PairSetCounts* c = pairCounts()) ImGui::Text("FPO_ch %lld  FPO_d %lld  FPO_s %lld", c->ch, c->d, c->s);
+  if (const PairSetCounts* c = pairCounts())
+    ImGui::Text("FPO_ch %lld  FPO_d %lld  FPO_s %lld%s", c->ch, c->d, c->s, pair_counts_model_ == &m ? "" : " (updating)");
   glossaryHover({"FPO_ch", "FPO_d", "FPO_s"});
   if (signs_model_ != &m) {
     plus_signs_ = 0;

@@ -29,7 +29,7 @@ const std::map<std::string, Arity>& verbs() {
       {"camera", {2, 2, false}},       {"fit", {0, 0, false}},         {"expect-error", {1, 1, true}},
       {"expect-no-error", {0, 0, false}}, {"expect-faces", {1, 1, false}}, {"expect-valid", {0, 0, false}},
       {"quit", {0, 0, false}},         {"start-planner", {0, 0, false}}, {"wait-planner", {0, 0, false}},
-      {"bench-frames", {2, 2, false}}, {"msaa", {1, 1, false}},
+      {"bench-frames", {2, 3, false}}, {"msaa", {1, 1, false}},
       {"open-async", {1, 1, true}},    {"wait-load", {0, 0, false}},   {"cancel-load", {0, 0, false}},
       {"expect-loading", {0, 0, false}}, {"orbit", {2, 2, false}},    {"rotation-mode", {1, 1, false}},
       {"expect-rotation-mode", {1, 1, false}}, {"filter", {1, 2, false}}, {"print-step", {0, 0, false}},
@@ -38,7 +38,7 @@ const std::map<std::string, Arity>& verbs() {
       {"lesson-step", {1, 1, false}},  {"expect-lesson-step", {1, 1, false}}, {"print-lesson", {0, 0, false}},
       {"close-lesson", {0, 0, false}}, {"origin", {1, 3, false}}, {"zoom", {2, 2, false}},
       {"presenter", {1, 1, false}},    {"palette", {1, 1, false}},
-      {"drag-origin", {2, 3, false}}, {"expect-sign", {2, 2, false}},
+      {"drag-origin", {2, 4, false}}, {"wait-origin", {0, 0, false}}, {"expect-sign", {2, 2, false}},
       {"print-origin", {0, 0, false}}, {"print-layout", {0, 0, false}},
   };
   return v;

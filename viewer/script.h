@@ -4,7 +4,7 @@
 //   hover face|vertex|edge K (a face or vertex also by name: hover face G) | hover none | toggle NAME [on|off] | run-planner | cancel-planner |
 //   wait-frames N | screenshot PATH | screenshot-ids PATH | camera AZ EL | fit |
 //   expect-error TEXT | expect-no-error | expect-faces N | expect-valid | quit |
-//   start-planner | wait-planner | bench-frames N orbit|hover|pick|ui | msaa auto|1|2|4|8 |
+//   start-planner | wait-planner | bench-frames N orbit|hover|pick|ui|origin [profile] | msaa auto|1|2|4|8 |
 //   open-async PATH | wait-load | cancel-load | expect-loading | orbit DX DY |
 //   rotation-mode turntable|arcball | expect-rotation-mode turntable|arcball |
 //   filter valid|set ch|d|s|face F|none (F a face name or id; each adds to the filter, none clears) |
@@ -13,8 +13,10 @@
 //   tap right|left|up|down|n|[|]|pagedown|pageup|shift+right|shift+left (a key press and
 //   release before the next frame) |
 //   origin X Y Z | origin centroid (the dualization origin, §3.2: file frame and units) |
-//   drag-origin DX DY [axis] (a drag of the origin's handle by DX, DY pixels; axis: as with
-//   Shift held) | expect-sign FACE +|- |
+//   drag-origin DX DY [axis] [hold] (a drag of the origin's handle by DX, DY pixels; axis: as
+//   with Shift held; hold: the button stays down, the next drag-origin goes on from the same
+//   press) | wait-origin (until the origin worker is idle and its last outcome shown) |
+//   expect-sign FACE +|- |
 //   print-origin (one `origin x= y= z= shift= plus= minus= ch= d= s=` line on stdout) |
 //   print-layout (`layout window W H`, `layout card X Y W H` and one `layout legend V X0 Y0 X1 Y1`
 //   per view whose legend panel shows; window coordinates) |

@@ -53,6 +53,10 @@ void Viewer::scriptStep() {
     finish(nullptr, planner_line_, planner_expect_fail_, plan_error_.empty() ? "" : "planner: " + plan_error_);
     if (quit_) return;
   }
+  if (wait_origin_) {
+    if (origin_job_.busy() || scenes_dirty_ || view_dirty_ || dual_dirty_) return;  // shown: swapped, rebuilt, rendered
+    wait_origin_ = false;
+  }
   if (wait_frames_ > 0) {
     --wait_frames_;
     return;
@@ -175,8 +179,10 @@ void Viewer::runCommand(const ScriptCommand& c) {
     if (mode != "orbit" && mode != "hover" && mode != "pick" && mode != "ui" && mode != "origin")
       throw Error(where, "bench-frames: MODE is orbit, hover, pick, ui or origin, got '" + mode + "'");
     if ((mode == "hover" || mode == "pick" || mode == "origin") && !model_) throw Error(where, "bench-frames " + mode + " needs a model");
+    if (c.args.size() > 2 && c.args[2] != "profile") throw Error(where, "bench-frames N MODE [profile], got '" + c.args[2] + "'");
     Bench b;
     b.mode = mode;
+    b.profile = c.args.size() > 2;
     b.frames = n;
     b.line = c.line;
     b.renders_at_start = renders_;
@@ -309,13 +315,23 @@ void Viewer::runCommand(const ScriptCommand& c) {
   } else if (v == "drag-origin") {
     // A left drag of the origin's handle, in one step, as the mouse would make it.
     if (!model_) throw Error(where, "no model is open");
-    if (c.args.size() == 3 && c.args[2] != "axis") throw Error(where, "drag-origin DX DY [axis]");
-    const auto at = originOnScreen();
-    if (!at) throw Error(where, "the origin is not in the real view");
-    startOriginDrag((*at)[0], (*at)[1]);
-    dragOrigin((*at)[0] + scriptNumber(c, 0), (*at)[1] + scriptNumber(c, 1), c.args.size() == 3);
-    origin_drag_.reset();
+    bool axis = false, hold = false;
+    for (size_t k = 2; k < c.args.size(); ++k) {
+      if (c.args[k] == "axis") axis = true;
+      else if (c.args[k] == "hold") hold = true;
+      else throw Error(where, "drag-origin DX DY [axis] [hold]");
+    }
+    if (!origin_drag_) {
+      const auto at = originOnScreen();
+      if (!at) throw Error(where, "the origin is not in the real view");
+      startOriginDrag((*at)[0], (*at)[1]);
+    }
+    const auto press = origin_drag_->press;
+    dragOrigin(press[0] + scriptNumber(c, 0), press[1] + scriptNumber(c, 1), axis);
+    if (!hold) origin_drag_.reset();
     if (!origin_message_.empty()) throw Error(where, "origin refused: " + origin_message_);
+  } else if (v == "wait-origin") {
+    wait_origin_ = true;
   } else if (v == "expect-sign") {
     if (!model_) throw Error(where, "no model is open");
     const int f = scriptFeature(c, "face", 0, *model_);

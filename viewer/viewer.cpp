@@ -379,8 +379,46 @@ void Viewer::updatePose() {
   }
 }
 
+void Viewer::rebuildDualScene() {
+  scenes_dirty_ = dual_only_ = false;
+  const DisplayToggles& t = settings_.display;
+  if (prebuilt_dual_ && prebuilt_dual_model_ == model_ && prebuilt_dual_toggles_ == t) views_[1].scene = std::move(*prebuilt_dual_);
+  else views_[1].scene = render::buildDualScene(*model_, {}, dualSceneOptions(t));
+  prebuilt_dual_.reset();
+  prebuilt_dual_model_.reset();
+  if (!t.legend) views_[1].scene.legend.clear(), views_[1].scene.notes.clear();
+  render::palette::applyScheme(views_[1].scene, settings_.palette);
+  views_[1].gpu = std::make_unique<render::GpuScene>(views_[1].scene);
+  views_[1].legend_size = views_[1].scene.legend.size();
+  ++scene_gen_;
+  labels_need_ids_ = false;
+  for (const View& v : views_)
+    for (const render::Label& l : v.scene.labels) labels_need_ids_ |= l.anchor != 0;
+  // The dual highlight follows the dual points; the real one (faces, edges) stays where it is.
+  views_[1].lit_scene = render::Scene{};
+  views_[1].lit_gpu.reset();
+  if (!lit_links_.empty() && !(lit_links_.front() == Link{-2, -2, -2})) {
+    render::DualSceneOptions dop;  // as applyHighlight builds it
+    dop.dual_edges = t.dual_edges;
+    dop.compress = t.compress;
+    render::HighlightScenes h = highlightScenes(*model_, base_overlay_, lit_links_, dop);
+    views_[1].lit_scene = std::move(h.dual);
+    render::palette::applyScheme(views_[1].lit_scene, settings_.palette);
+    views_[1].lit_gpu = std::make_unique<render::GpuScene>(views_[1].lit_scene);
+    if (h.any && t.legend)
+      views_[1].scene.legend.push_back({render::palette::inScheme(render::palette::kHighlight, settings_.palette), "highlighted",
+                                        render::LegendEntry::Shape::Dot});
+  }
+  dual_dirty_ = true;
+}
+
 void Viewer::rebuildScenes() {
-  scenes_dirty_ = false;
+  if (dual_only_ && real_kept_ && model_ && views_[0].gpu && !planMatchesModel()) return rebuildDualScene();
+  scenes_dirty_ = dual_only_ = false;
+  // A real scene kept over an origin drag is replaced: the camera goes back to the model frame.
+  views_[0].target -= real_offset_;
+  real_offset_ = Vec3::Zero();
+  real_kept_ = false;
   if (!model_) {
     views_[0].scene = views_[1].scene = render::Scene{};
   } else {
@@ -397,7 +435,10 @@ void Viewer::rebuildScenes() {
       views_[1].scene = std::move((*prebuilt_)[1]);
     } else {
       views_[0].scene = render::buildRealScene(*model_, ov, realSceneOptions(t));
-      views_[1].scene = render::buildDualScene(*model_, ov, dop);
+      if (prebuilt_dual_ && prebuilt_dual_model_ == model_ && prebuilt_dual_toggles_ == t && !planMatchesModel())
+        views_[1].scene = std::move(*prebuilt_dual_);  // the origin worker's, for this model
+      else
+        views_[1].scene = render::buildDualScene(*model_, ov, dop);
     }
     // The dual test behind each failed criterion (§5.5.1 palm/finger plane, §5.5.2 table): the
     // position vector of the plane's dual point, whose crossing of an object vertex's dual
@@ -437,6 +478,8 @@ void Viewer::rebuildScenes() {
   }
   prebuilt_.reset();
   prebuilt_model_.reset();
+  prebuilt_dual_.reset();
+  prebuilt_dual_model_.reset();
   if (!radius_valid_) {
     for (View& v : views_) v.radius = v.scene.radius;
     radius_valid_ = true;
@@ -454,6 +497,7 @@ void Viewer::rebuildScenes() {
   lit_faces_.clear();
   lit_links_ = {Link{-2, -2, -2}};
   view_dirty_ = true;
+  dual_dirty_ = false;
 }
 
 void Viewer::recolourFaces(const std::vector<int>& faces, bool lit) {
@@ -493,6 +537,7 @@ void Viewer::applyHighlight(const std::vector<Link>& links) {
   recolourFaces(lit_faces_, true);
   views_[0].lit_scene = std::move(h.real);
   views_[1].lit_scene = std::move(h.dual);
+  if (real_offset_ != Vec3::Zero()) render::translateScene(views_[0].lit_scene, real_offset_);  // the kept real scene's frame
   for (int v = 0; v < 2; ++v) {
     render::palette::applyScheme(views_[v].lit_scene, settings_.palette);
     views_[v].lit_gpu = std::make_unique<render::GpuScene>(views_[v].lit_scene);
@@ -865,19 +910,23 @@ std::vector<double> Viewer::viewKey() const {
 void Viewer::renderFrame() {
   const bool capture = !screenshot_path_.empty() && screenshot_wait_ == 0;
   if (screenshot_wait_ > 0) --screenshot_wait_;
+  const auto frame_t0 = std::chrono::steady_clock::now();
   std::vector<double> key = viewKey();
   if (key != last_key_) view_dirty_ = true;
   // The views are rendered (ID pass included: picking and label visibility read it) only when
   // they changed; a frame that changes only the panels presents the last one under new panels.
-  if (view_dirty_ || capture || ui_in_resolved_) {
+  // When only the dual view changed (an origin drag), the real view keeps its pixels.
+  const bool keep_real = !view_dirty_ && dual_dirty_ && !capture && !ui_in_resolved_;
+  if (view_dirty_ || dual_dirty_ || capture || ui_in_resolved_) {
     const auto t0 = std::chrono::steady_clock::now();
     std::vector<render::ViewDraw> draws;
     for (int v = 0; v < 2; ++v) {
       const render::Viewport vp = viewport(v);
       const render::Camera cam = camera(v);
-      draws.push_back({&views_[v].scene, views_[size_t(v)].gpu.get(), cam, vp});
+      const bool keep = keep_real && v == 0;
+      draws.push_back({&views_[v].scene, views_[size_t(v)].gpu.get(), cam, vp, keep});
       // The highlight after its view, same viewport and camera: equal depths pass (GL_LEQUAL).
-      if (views_[size_t(v)].lit_gpu) draws.push_back({&views_[v].lit_scene, views_[size_t(v)].lit_gpu.get(), cam, vp});
+      if (views_[size_t(v)].lit_gpu) draws.push_back({&views_[v].lit_scene, views_[size_t(v)].lit_gpu.get(), cam, vp, keep});
     }
     render::FrameOptions fo;
     fo.width = fb_w_;
@@ -887,6 +936,7 @@ void Viewer::renderFrame() {
     // max_labels faces) and screenshot-ids. Hover picking renders its own pixel (pickId).
     fo.id_pass = labels_need_ids_ || (capture && !ids_path_.empty());
     fo.read_color = capture;
+    fo.profile = bench_ && bench_->profile && bench_->done >= bench_->warmup;
     fo.text_scale = 1.6f * ui_scale_ * (presenter_ ? 1.35f : 1.0f);  // labels and legends
     fo.background = render::palette::inScheme(render::palette::kBackground, settings_.palette);
     // Panels go into the frame only for a screenshot (they are part of it); otherwise they are
@@ -894,6 +944,7 @@ void Viewer::renderFrame() {
     std::function<void()> ui;
     if (capture) ui = [] { ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData()); };
     render::Frame f = renderer_->render(draws, fo, ui);
+    for (const auto& t : f.timings) bench_->addPass(t.pass, t.wall_ms);
     // The ID image keeps view 0 and view 1 as drawn; transforms of the highlight draws dropped.
     frame_.ids = std::move(f.ids);
     frame_.color = std::move(f.color);
@@ -904,7 +955,7 @@ void Viewer::renderFrame() {
         frame_.views.push_back(f.views[i]);
         if (i < f.panels.size()) frame_.panels.push_back(f.panels[i]);
       }
-    view_dirty_ = false;
+    view_dirty_ = dual_dirty_ = false;
     ui_in_resolved_ = capture;
     ids_key_.clear();
     if (fo.id_pass) {
@@ -918,13 +969,26 @@ void Viewer::renderFrame() {
     if (software_gl_) glFinish();
     last_render_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   }
+  const bool profile = bench_ && bench_->profile && bench_->done >= bench_->warmup;
+  auto lap = frame_t0;
+  auto pass = [&](const char* what) {
+    if (!profile) return;
+    glFinish();
+    const auto now = std::chrono::steady_clock::now();
+    bench_->addPass(what, std::chrono::duration<double, std::milli>(now - lap).count());
+    lap = now;
+  };
+  pass("views (all passes)");
   renderer_->present(fb_w_, fb_h_);
+  pass("present (blit to the window)");
   if (!ui_in_resolved_) {
     glViewport(0, 0, fb_w_, fb_h_);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   }
+  pass("panels drawn (ImGui)");
   if (bench_) glFinish();  // timed to the finished frame, not to the queued commands
   glfwSwapBuffers(window_);
+  pass("swap");
   if (capture) {
     try {
       render::writePng(screenshot_path_, frame_.color);
@@ -974,6 +1038,12 @@ void Viewer::benchStep() {
   }
 }
 
+void Viewer::Bench::addPass(const std::string& pass, double ms) {
+  for (auto& [name, total] : pass_ms)
+    if (name == pass) return void(total += ms);
+  pass_ms.push_back({pass, ms});
+}
+
 void Viewer::benchFinish() {
   Bench& b = *bench_;
   std::vector<double> ms = b.ms;
@@ -987,13 +1057,20 @@ void Viewer::benchFinish() {
   const char* planner = b.planner_at_start ? (b.planner_stopped ? "finished-during" : "running") : "idle";
   const long long origin_updates = origin_updates_ - b.origin_updates_at_start;
   std::printf("bench %s frames=%zu median_ms=%.2f p95_ms=%.2f max_ms=%.2f view_renders=%lld picks=%lld pick_ms=%.2f samples=%d "
-              "size=%dx%d planner=%s faces=%zu triangles=%zu origin_updates=%lld origin_ms=%.2f\n",
+              "size=%dx%d planner=%s faces=%zu triangles=%zu origin_updates=%lld origin_ms=%.2f origin_scene_ms=%.2f origin_counts_ms=%.2f\n",
               b.mode.c_str(), ms.size(), median, pct(0.95), ms.empty() ? 0.0 : ms.back(), renders_ - b.renders_at_start,
               picks_ - b.picks_at_start,
               picks_ > b.picks_at_start ? (pick_ms_ - b.pick_ms_at_start) / double(picks_ - b.picks_at_start) : 0.0,
               samples_, fb_w_, fb_h_, planner, model_ ? model_->faces.size() : size_t(0),
               model_ ? model_->mesh.triangles.size() : size_t(0), origin_updates,
-              origin_updates > 0 ? b.origin_ms / double(origin_updates) : 0.0);
+              origin_updates > 0 ? b.origin_ms / double(origin_updates) : 0.0,
+              origin_updates > 0 ? b.origin_scene_ms / double(origin_updates) : 0.0,
+              origin_updates > 0 ? b.origin_counts_ms / double(origin_updates) : 0.0);
+  if (b.profile) {
+    std::printf("bench-profile %s", b.mode.c_str());
+    for (const auto& [pass, total] : b.pass_ms) std::printf(" [%s]=%.2f", pass.c_str(), total / double(std::max<size_t>(1, ms.size())));
+    std::printf("\n");
+  }
   std::fflush(stdout);
   if (b.mode == "hover") forced_hover_.reset();
   if (b.mode == "origin") origin_drag_.reset();
@@ -1008,7 +1085,7 @@ int Viewer::run() {
     // Draw only when something happened or animates; otherwise sleep until an event. While the
     // planner runs the progress bar is redrawn ~30 times a second, events wake it at once.
     const bool animating = !script_.empty() || bench_ || playing_ || !screenshot_path_.empty() || scenes_dirty_ ||
-                           pose_dirty_ || view_dirty_ || drag_view_ >= 0 || dragging_split_ || wake_frames_ > 0 ||
+                           pose_dirty_ || view_dirty_ || dual_dirty_ || drag_view_ >= 0 || dragging_split_ || wake_frames_ > 0 ||
                            lessonBusy();
     // While the planner runs or a file loads the panels are redrawn ~30 times a second.
     const bool busy = job_.running() || loader_.pending() || origin_job_.busy();
@@ -1057,6 +1134,8 @@ int Viewer::run() {
     table_hover_ = {};
     drawUi();
     ImGui::Render();
+    if (bench_ && bench_->profile && bench_->done >= bench_->warmup)
+      bench_->addPass("input and panels built (ImGui)", std::chrono::duration<double, std::milli>(clock::now() - t0).count());
 
     if (pose_dirty_) updatePose();
     const Link want = forced_hover_ ? *forced_hover_ : !table_hover_.empty() ? table_hover_ : view_hover_;

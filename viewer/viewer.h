@@ -275,6 +275,19 @@ private:
     Vec3 last = Vec3::Constant(std::nan(""));
   };
   std::optional<OriginDrag> origin_drag_;
+  // While the origin is dragged on a large model the real view keeps its scene, buffers and
+  // pixels (its geometry only translates with the model frame) and only the dual scene is
+  // swapped in: the real scene stays in the model frame it was built in, where the current
+  // model frame's origin sits at real_offset_ (views_[0].target is in that frame too). Its
+  // origin-dependent marks (axes, table) are rebuilt once the drag is released and the worker idle.
+  bool real_kept_ = false;
+  Vec3 real_offset_ = Vec3::Zero();
+  bool dual_only_ = false;       // the next rebuildScenes rebuilds only the dual scene
+  bool dual_dirty_ = false;      // only the dual view changed since the last render
+  std::shared_ptr<render::Scene> prebuilt_dual_;  // from the worker, for prebuilt_dual_model_
+  std::shared_ptr<const DualModel> prebuilt_dual_model_;
+  DisplayToggles prebuilt_dual_toggles_;
+  void rebuildDualScene();       // the dual-only rebuild (and its highlight)
   std::array<float, 3> origin_field_{};  // the panel's x, y, z while typed (Enter commits)
 
   float card_h_ = 0;                    // the verdict card's height (window coordinates)
@@ -400,6 +413,12 @@ private:
     bool planner_at_start = false, planner_stopped = false;
     long long origin_updates_at_start = 0;  // `origin`: re-dualizations swapped in (or refused)
     double origin_ms = 0;                   // their work, summed
+    double origin_scene_ms = 0, origin_counts_ms = 0;  // of which the dual scene, the FPO counts
+    // `profile`: each rendered frame's passes finished one by one (glFinish, so the frames are
+    // slower), their wall times summed by pass over the timed frames and printed at the end.
+    bool profile = false;
+    std::vector<std::pair<std::string, double>> pass_ms;
+    void addPass(const std::string& pass, double ms);
   };
   std::optional<Bench> bench_;
   std::optional<std::array<double, 2>> bench_cursor_;  // `pick`: the cursor, window coordinates
@@ -409,6 +428,7 @@ private:
   size_t script_pos_ = 0;
   int wait_frames_ = 0;
   bool wait_planner_ = false;
+  bool wait_origin_ = false;  // `wait-origin`
   bool wait_load_ = false;       // the script waits for the pending load
   bool load_report_ = false;     // `wait-load`: print the load's line on stdout
   bool load_may_fail_ = false;   // the FILE given beside --script: a failure only shows

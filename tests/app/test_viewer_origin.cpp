@@ -3,16 +3,22 @@
 // geometry), every other face keeps the side it is on, and the FPO counts the panel shows are
 // those of a full rebuild with that origin; an origin on the plane is refused in the mesh unit
 // and the previous origin stays; a chosen origin is not reported as a move of the centroid; a
-// drag of the handle moves it, along one file axis when constrained.
+// drag of the handle moves it, along one file axis when constrained. On a model large enough
+// for the origin worker, a drag keeps the real view's scene (its IDs do not change) while the
+// dual view shows exactly what a full rebuild at that origin shows; on release the real view is
+// rebuilt (its axes follow the origin) and the part stays where it was on screen.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <sstream>
 
 #include "core/feature_names.h"
 #include "viewer_window.h"
 #include "core/dual_model.h"
 #include "core/gripper.h"
+#include "core/mesh.h"
 #include "core/suitable_pairs.h"
 
 namespace dg::test {
@@ -123,6 +129,85 @@ TEST_F(ViewerWindow, OriginAcrossAFacePlaneFlipsItsSign) {
   EXPECT_GT(pink, 2000) << "no refusal box in the window";
   EXPECT_GT(y_min, kH / 2);
   EXPECT_LT(x_max, 400 + (kW - 400) / 2);  // left of the split (sidebar 400, split at half)
+}
+
+// A UV sphere of radius 50 whose ripple makes nearly every triangle its own face (as
+// bench_viewer's): 100 × 50 cells, about 9 800 faces, above the viewer's 5 000-face limit for
+// re-dualizing on the UI thread.
+void writeRippledSphere(const std::string& path, int nu, int nv) {
+  auto point = [&](int i, int j) {
+    const double th = std::numbers::pi * j / nv, ph = 2 * std::numbers::pi * i / nu;
+    const double r = 50.0 * (1 + 0.002 * std::sin(7 * ph) * std::sin(5 * th));
+    return Vec3(r * std::sin(th) * std::cos(ph), r * std::cos(th), r * std::sin(th) * std::sin(ph));
+  };
+  TriangleMesh mesh;
+  auto tri = [&](const Vec3& a, const Vec3& b, const Vec3& c) {
+    const int first = int(mesh.positions.size());
+    mesh.positions.insert(mesh.positions.end(), {a, b, c});
+    mesh.triangles.push_back({first, first + 1, first + 2});
+  };
+  for (int j = 0; j < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      if (j > 0) tri(point(i, j), point(i + 1, j + 1), point(i + 1, j));
+      if (j < nv - 1) tri(point(i, j), point(i, j + 1), point(i + 1, j + 1));
+    }
+  writeBinaryStl(mesh, path, "rippled sphere");
+}
+
+TEST_F(ViewerWindow, OriginDragOnALargeModelKeepsTheRealViewAndRebuildsTheDual) {
+  const std::string path = p("sphere.stl");
+  writeRippledSphere(path, 100, 50);
+  const RunResult r = view("open " + path + "\nexpect-no-error\ndrag-origin 12 6 hold\nwait-origin\nscreenshot-ids " + p("a") +
+                           "\ndrag-origin 30 14 hold\nwait-origin\nscreenshot-ids " + p("b") +
+                           "\ndrag-origin 30 14\nwait-origin\nscreenshot-ids " + p("c") + "\nprint-origin\nquit\n");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Ids a = readIds(p("a")), b = readIds(p("b")), c = readIds(p("c"));
+  const Png pb = readPng(p("b.png")), pc = readPng(p("c.png"));
+  ASSERT_EQ(a.w, kW);
+  ASSERT_EQ(b.w, kW);
+  ASSERT_EQ(c.w, kW);
+  ASSERT_EQ(pb.w, kW);
+  ASSERT_EQ(pc.w, kW);
+  const int split = 400 + (kW - 400) / 2;  // sidebar 400, views split at half
+  using render::IdKind;
+  long real_changed = 0, dual_moved = 0, dual_ids = 0, dual_rgb = 0, faces_both = 0, faces_same = 0, axes_b = 0, axes_moved = 0;
+  for (int y = 0; y < kH; ++y) {
+    for (int x = 400; x < split - 2; ++x) {
+      real_changed += a.at(x, y) != b.at(x, y);  // kept while the handle moves
+      const bool fb = render::idKind(b.at(x, y)) == IdKind::Face, fc = render::idKind(c.at(x, y)) == IdKind::Face;
+      faces_both += fb && fc;
+      faces_same += fb && fc && b.at(x, y) == c.at(x, y);
+      const bool ab = render::idKind(b.at(x, y)) == IdKind::Axis;
+      axes_b += ab;
+      axes_moved += ab && b.at(x, y) != c.at(x, y);
+    }
+    for (int x = split + 2; x < kW; ++x) {
+      dual_moved += a.at(x, y) != b.at(x, y);
+      dual_ids += b.at(x, y) != c.at(x, y);
+      for (int k = 0; k < 3; ++k) dual_rgb += pb.at(x, y)[k] != pc.at(x, y)[k];
+    }
+  }
+  EXPECT_EQ(real_changed, 0);
+  EXPECT_GT(dual_moved, 100) << "the dual points did not move: the test shows nothing";
+  // The drag's dual view (the worker's scene) is the full rebuild's at the same origin.
+  EXPECT_EQ(dual_ids, 0);
+  EXPECT_EQ(dual_rgb, 0);
+  // Rebuilt on release in the new model frame: the part stays where it was on screen (a pixel
+  // at most at face borders, from the frame's rounding), the axes moved with the origin.
+  EXPECT_GT(faces_both, 20000);
+  EXPECT_GT(double(faces_same), 0.995 * double(faces_both));
+  EXPECT_GT(axes_b, 50);
+  EXPECT_GT(axes_moved, 10);
+  // The FPO counts shown are a full rebuild's at the dragged-to origin.
+  const std::vector<OriginLine> l = originLines(r.out);
+  ASSERT_EQ(l.size(), 1u) << r.out;
+  ModelOptions opt;
+  opt.origin_in_file = l[0].o;
+  const DualModel m = loadDualModel(path, opt);
+  const SuitablePairs fpo = suitablePairs(m, defaultGripper(m.diagonal));
+  EXPECT_EQ(l[0].ch, fpo.ch);
+  EXPECT_EQ(l[0].d, fpo.d);
+  EXPECT_EQ(l[0].s, fpo.s);
 }
 
 }  // namespace

@@ -38,7 +38,8 @@ TEST(ViewerOriginJob, LatestRequestWinsAndMatchesTheWorkInPlace) {
   ASSERT_TRUE(last);
   EXPECT_FALSE(job.busy());
   ASSERT_TRUE(last->model) << last->error;
-  ASSERT_TRUE(last->scenes);
+  ASSERT_TRUE(last->dual_scene);
+  ASSERT_TRUE(last->counts);  // the latest request always gets its counts
   EXPECT_LT((last->model->frame.origin_in_file - *r.origin_in_file).norm(), 1e-12 * base->diagonal);
   const OriginOutcome here = computeOrigin(r);
   ASSERT_TRUE(here.model);
@@ -48,9 +49,10 @@ TEST(ViewerOriginJob, LatestRequestWinsAndMatchesTheWorkInPlace) {
     const Vec3 d = here.model->faces[f].dual;
     EXPECT_LT((last->model->faces[f].dual - d).norm(), 1e-10 * d.norm());
   }
-  EXPECT_EQ(last->counts.ch, here.counts.ch);
-  EXPECT_EQ(last->counts.d, here.counts.d);
-  EXPECT_EQ(last->counts.s, here.counts.s);
+  ASSERT_TRUE(here.counts);
+  EXPECT_EQ(last->counts->ch, here.counts->ch);
+  EXPECT_EQ(last->counts->d, here.counts->d);
+  EXPECT_EQ(last->counts->s, here.counts->s);
   // Nothing older lands after it.
   std::this_thread::sleep_for(std::chrono::milliseconds(20));
   EXPECT_FALSE(job.take());
