@@ -608,7 +608,7 @@ struct Renderer::Impl {
   // The pixels of view d that triangles inside b's bounding box can cover: its eight corners
   // projected, widened by two pixels, within the viewport (all of it when a corner lies behind
   // the eye). False when that is empty. Pixels outside it receive no translucent fragment, so
-  // the translucent pass done only inside it draws the same image.
+  // compositing only inside it draws the same image.
   bool translucentRect(const ViewDraw& d, const GpuScene::Buffer& b, Rect& out) const {
     const int vy = height - d.viewport.y - d.viewport.height;
     out = {d.viewport.x, vy, d.viewport.x + d.viewport.width, vy + d.viewport.height};
@@ -652,12 +652,12 @@ struct Renderer::Impl {
     mark("colour: points");
     Rect oit;
     if (g.translucent.count && translucentRect(d, g.translucent, oit)) {
-      // The opaque depth, resolved to one sample, where the translucent triangles can land;
-      // the clears and the composite below are limited to that rectangle too (the scissor).
-      glScissor(oit.x0, oit.y0, oit.x1 - oit.x0, oit.y1 - oit.y0);
+      // The opaque depth, resolved to one sample, within this view (the scissor limits the blit).
+      const int vy = height - d.viewport.y - d.viewport.height;
       glBindFramebuffer(GL_READ_FRAMEBUFFER, ms_fbo);
       glBindFramebuffer(GL_DRAW_FRAMEBUFFER, oit_fbo);
-      glBlitFramebuffer(oit.x0, oit.y0, oit.x1, oit.y1, oit.x0, oit.y0, oit.x1, oit.y1,
+      glBlitFramebuffer(d.viewport.x, vy, d.viewport.x + d.viewport.width, vy + d.viewport.height,
+                        d.viewport.x, vy, d.viewport.x + d.viewport.width, vy + d.viewport.height,
                         GL_DEPTH_BUFFER_BIT, GL_NEAREST);
       glBindFramebuffer(GL_FRAMEBUFFER, oit_fbo);
       const float zero[4] = {0, 0, 0, 0}, one[4] = {0, 0, 0, 1};
@@ -679,6 +679,9 @@ struct Renderer::Impl {
       glUniform1i(composite.uniform("u_accum"), 0);
       glUniform1i(composite.uniform("u_weight"), 1);
       glBindVertexArray(empty_vao);
+      // The composite, a full-view pass, only where translucent fragments can be: elsewhere it
+      // would discard every pixel (nothing accumulated there).
+      glScissor(oit.x0, oit.y0, oit.x1 - oit.x0, oit.y1 - oit.y0);
       glDrawArrays(GL_TRIANGLES, 0, 3);
       mark("colour: OIT composite");
       glActiveTexture(GL_TEXTURE0);

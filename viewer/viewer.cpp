@@ -686,9 +686,11 @@ void Viewer::handleMouse() {
   if (!any) {
     // A release without movement is a click: select what is under the cursor.
     if (drag_view_ >= 0 && drag_button_ == 0 && std::hypot(x - press_x_, y - press_y_) < 4) selected_ = view_hover_;
+    // The mouse's drag of the origin's handle ends with its button (a script's or the bench's
+    // drag holds no button and ends on its own).
+    if (drag_view_ >= 0 && drag_button_ == 2) origin_drag_.reset();
     drag_view_ = drag_button_ = -1;
     dragging_split_ = false;
-    origin_drag_.reset();
   } else if (drag_view_ < 0 && !dragging_split_ && !io.WantCaptureMouse) {
     press_x_ = x, press_y_ = y;
     if (near_split && left) {

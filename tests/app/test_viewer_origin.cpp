@@ -184,7 +184,9 @@ TEST_F(ViewerWindow, OriginDragOnALargeModelKeepsTheRealViewAndRebuildsTheDual) 
     for (int x = split + 2; x < kW; ++x) {
       dual_moved += a.at(x, y) != b.at(x, y);
       dual_ids += b.at(x, y) != c.at(x, y);
-      for (int k = 0; k < 3; ++k) dual_rgb += pb.at(x, y)[k] != pc.at(x, y)[k];
+      // Colour: all but the bottom strip, where the message names the last screenshot written.
+      if (y < kH - 48)
+        for (int k = 0; k < 3; ++k) dual_rgb += pb.at(x, y)[k] != pc.at(x, y)[k];
     }
   }
   EXPECT_EQ(real_changed, 0);
