@@ -283,6 +283,8 @@ void Viewer::setModel(std::shared_ptr<const DualModel> m) {
   view_hover_ = table_hover_ = selected_ = {};
   forced_hover_.reset();
   for (View& v : views_) v.target = Vec3::Zero(), v.zoom = 1;
+  real_kept_ = dual_only_ = false;  // a real scene kept over a drag was the old model's
+  real_offset_ = Vec3::Zero();
   radius_valid_ = false;
   scenes_dirty_ = pose_dirty_ = true;
   resolveGripperChoice();

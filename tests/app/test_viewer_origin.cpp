@@ -212,5 +212,20 @@ TEST_F(ViewerWindow, OriginDragOnALargeModelKeepsTheRealViewAndRebuildsTheDual) 
   EXPECT_EQ(l[0].s, fpo.s);
 }
 
+// A file opened while a drag keeps the real view starts as any open does: nothing of the old
+// model's kept frame moves the new one's camera.
+TEST_F(ViewerWindow, FileOpenedDuringAnOriginDragStartsAsAFreshOpen) {
+  const std::string path = p("sphere.stl"), fig1 = kAssets + "fig1-offcentre-notch.obj";
+  writeRippledSphere(path, 100, 50);
+  const RunResult during = view("open " + path + "\ndrag-origin 30 14 hold\nwait-origin\nopen " + fig1 +
+                                "\nwait-frames 3\nscreenshot-ids " + p("during") + "\nquit\n");
+  ASSERT_EQ(during.status, 0) << during.err;
+  const RunResult fresh = view("open " + fig1 + "\nwait-frames 3\nscreenshot-ids " + p("fresh") + "\nquit\n");
+  ASSERT_EQ(fresh.status, 0) << fresh.err;
+  const Ids a = readIds(p("during")), b = readIds(p("fresh"));
+  ASSERT_EQ(a.w, kW);
+  EXPECT_TRUE(a.ids == b.ids);
+}
+
 }  // namespace
 }  // namespace dg::test
