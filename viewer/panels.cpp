@@ -862,10 +862,15 @@ void Viewer::drawViewOverlays() {
   if (model_ && !tip.empty() && !presenter_) {  // presenter mode names it in large type
     if (forced_hover_ || bench_cursor_) {
       // Scripts have no mouse (`hover`, `hover-at`): pin the tooltip in the dual view's lower
-      // left corner, above the status line when that shows (a long tooltip would cover it).
+      // left corner, above the status line when that shows (a long tooltip would cover it), or,
+      // when the dual view's legend sits in that corner, in the top right one.
       const auto& r = views_[1].rect;
+      const bool legend_below = frame_.panels.size() > 1 && frame_.panels[1].shown && frame_.panels[1].corner == 2;
       const float lift = status_shown ? ImGui::GetTextLineHeightWithSpacing() + 12 : 0.0f;
-      ImGui::SetNextWindowPos(ImVec2(r[0] + 12, r[1] + r[3] - 12 - lift), ImGuiCond_Always, ImVec2(0, 1));
+      if (legend_below)
+        ImGui::SetNextWindowPos(ImVec2(r[0] + r[2] - 12, r[1] + 12), ImGuiCond_Always, ImVec2(1, 0));
+      else
+        ImGui::SetNextWindowPos(ImVec2(r[0] + 12, r[1] + r[3] - 12 - lift), ImGuiCond_Always, ImVec2(0, 1));
       ImGui::Begin("##pinned", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
                                             ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoInputs);
       ImGui::TextUnformatted(describeLink(*model_, tip).c_str());
