@@ -968,9 +968,20 @@ void Viewer::drawLessonBar() {
   ImGui::AlignTextToFramePadding();
   ImGui::Text("step %d / %d", shown + 1, n);
   ImGui::SameLine();
-  ImGui::TextColored(kDim, "  %s", lesson_->title.c_str());
-  // The buttons at the right end of the first line.
+  // The buttons at the right end of the first line; the lesson's title, cut short with "..."
+  // where it would run under them.
   const float bw = ImGui::CalcTextSize("< Previous (PgUp)Next (PgDn) >Close").x + 6 * style.FramePadding.x + 2 * style.ItemSpacing.x;
+  const float room = ImGui::GetWindowContentRegionMax().x - bw - ImGui::GetCursorPosX() - style.ItemSpacing.x;
+  std::string title = "  " + lesson_->title;
+  if (ImGui::CalcTextSize(title.c_str()).x > room) {
+    while (title.size() > 2 && ImGui::CalcTextSize((title + "...").c_str()).x > room) {
+      title.pop_back();
+      while (title.size() > 2 && (static_cast<unsigned char>(title.back()) & 0xC0) == 0x80) title.pop_back();  // whole UTF-8 sequences
+      if (title.size() > 2 && static_cast<unsigned char>(title.back()) >= 0xC0) title.pop_back();
+    }
+    title += "...";
+  }
+  ImGui::TextColored(kDim, "%s", title.c_str());
   ImGui::SameLine(std::max(ImGui::GetCursorPosX(), ImGui::GetWindowContentRegionMax().x - bw));
   bool close = false;
   if (ImGui::Button("< Previous (PgUp)")) lessonGo(lesson_target_ - 1);
@@ -1006,20 +1017,22 @@ void Viewer::drawPresenterOverlays() {
                               ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav |
                               ImGuiWindowFlags_NoInputs;
   if (font_large_) ImGui::PushFont(font_large_);
-  auto box = [&](const char* id, int view, auto&& body) {
-    // At the bottom of the view, clear of its legend (top left) and of the object's middle.
+  auto box = [&](const char* id, int view, float width, auto&& body) {
+    // At the bottom left of the view, clear of its legend (top left), at most `width` of the
+    // view wide.
     const auto& r = views_[size_t(view)].rect;
+    const float w = std::max(width * r[2] - 16, 200.0f);
     ImGui::SetNextWindowPos(ImVec2(r[0] + 8, r[1] + r[3] - 8), ImGuiCond_Always, ImVec2(0, 1));
-    ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(std::max(r[2] - 16, 50.0f), std::max(r[3] * 0.4f, 50.0f)));
+    ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(w, std::max(r[3] * 0.4f, 50.0f)));
     ImGui::SetNextWindowBgAlpha(0.88f);
     ImGui::Begin(id, nullptr, fl);
-    ImGui::PushTextWrapPos(std::max(r[2] - 40, 50.0f));
+    ImGui::PushTextWrapPos(w - 2 * ImGui::GetStyle().WindowPadding.x);
     body();
     ImGui::PopTextWrapPos();
     ImGui::End();
   };
   if (model_) {
-    box("##verdict", 0, [&] {
+    box("##verdict", 0, 1.0f, [&] {
       if (planMatchesModel() && step_.pair >= 0) {
         const PairResult& p = plan_->pairs[size_t(step_.pair)];
         ImGui::Text("pair %s-%s  point %d  roll %s deg", faceLabel(*model_, p.fi).c_str(), faceLabel(*model_, p.fj).c_str(), step_.point,
@@ -1040,7 +1053,9 @@ void Viewer::drawPresenterOverlays() {
         ImGui::TextColored(kDim, "%zu faces, %s", model_->faces.size(), model_->convex ? "convex" : "concave");
       }
     });
-    if (!shown_.empty()) box("##hovered", 1, [&] { ImGui::TextUnformatted(describeLink(*model_, shown_).c_str()); });
+    // Half the dual view at most: its dual points lie about the middle, where the view is fitted
+    // (the hovered dual point of an edge straight below the origin lay under a full-width box).
+    if (!shown_.empty()) box("##hovered", 1, 0.5f, [&] { ImGui::TextUnformatted(describeLink(*model_, shown_).c_str()); });
   }
   if (font_large_) ImGui::PopFont();
 }
