@@ -24,6 +24,17 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// A table row's first cell: the feature's name, selecting the feature on a click and lighting it
+// while hovered (the face, edge and vertex tables, 3-D and 2-D).
+void featureCell(const std::string& name, const Link& link, int id, Link& selected, Link& hover) {
+  ImGui::TableNextRow();
+  ImGui::TableNextColumn();
+  ImGui::PushID(id);
+  if (ImGui::Selectable(name.c_str(), selected == link, ImGuiSelectableFlags_SpanAllColumns)) selected = link;
+  if (ImGui::IsItemHovered()) hover = link;
+  ImGui::PopID();
+}
+
 const ImVec4 kGood(0.10f, 0.55f, 0.20f, 1), kBad(0.80f, 0.12f, 0.10f, 1), kDim(0.45f, 0.45f, 0.50f, 1);
 
 ImU32 reasonColor(Reason r) {
@@ -267,12 +278,7 @@ void Viewer::panelPlaneTables() {
       ImGui::TableHeadersRow();
       for (int f : s.edges) {
         const Face& x = m.faces[size_t(f)];
-        ImGui::TableNextRow();
-        ImGui::TableNextColumn();
-        ImGui::PushID(f);
-        if (ImGui::Selectable(x.name.c_str(), selected_.face == f, ImGuiSelectableFlags_SpanAllColumns)) selected_ = Link{f, -1, -1};
-        if (ImGui::IsItemHovered()) table_hover_ = Link{f, -1, -1};
-        ImGui::PopID();
+        featureCell(x.name, Link{f, -1, -1}, f, selected_, table_hover_);
         ImGui::TableNextColumn();
         ImGui::Text("(%s, %s)", num(x.dual.x()).c_str(), num(x.dual.y()).c_str());
         ImGui::TableNextColumn();
@@ -292,13 +298,7 @@ void Viewer::panelPlaneTables() {
       for (int e : s.vertices) {
         const Edge& x = m.edges[size_t(e)];
         const Vec3 q = s.point(m, e);
-        ImGui::TableNextRow();
-        ImGui::TableNextColumn();
-        ImGui::PushID(e);
-        if (ImGui::Selectable(edgeLabel(m, e).c_str(), selected_.edge == e, ImGuiSelectableFlags_SpanAllColumns))
-          selected_ = Link{-1, -1, e};
-        if (ImGui::IsItemHovered()) table_hover_ = Link{-1, -1, e};
-        ImGui::PopID();
+        featureCell(edgeLabel(m, e), Link{-1, -1, e}, e, selected_, table_hover_);
         ImGui::TableNextColumn();
         ImGui::Text("(%s, %s)", num(q.x()).c_str(), num(q.y()).c_str());
         ImGui::TableNextColumn();
@@ -341,12 +341,7 @@ void Viewer::panelTables() {
         for (int row = clip.DisplayStart; row < clip.DisplayEnd; ++row) {
           const int f = order[size_t(row)];
           const Face& x = m.faces[size_t(f)];
-          ImGui::TableNextRow();
-          ImGui::TableNextColumn();
-          ImGui::PushID(f);
-          if (ImGui::Selectable(x.name.c_str(), selected_.face == f, ImGuiSelectableFlags_SpanAllColumns)) selected_ = Link{f, -1, -1};
-          if (ImGui::IsItemHovered()) table_hover_ = Link{f, -1, -1};
-          ImGui::PopID();
+          featureCell(x.name, Link{f, -1, -1}, f, selected_, table_hover_);
           ImGui::TableNextColumn();
           ImGui::TextUnformatted(vec(x.dual).c_str());  // num: no "-0"
           ImGui::TableNextColumn();
@@ -379,13 +374,7 @@ void Viewer::panelTables() {
         for (int row = clip.DisplayStart; row < clip.DisplayEnd; ++row) {
           const int v = order[size_t(row)];
           const Vertex& x = m.vertices[size_t(v)];
-          ImGui::TableNextRow();
-          ImGui::TableNextColumn();
-          ImGui::PushID(v);
-          if (ImGui::Selectable(vertexLabel(m, v).c_str(), selected_.vertex == v, ImGuiSelectableFlags_SpanAllColumns))
-            selected_ = Link{-1, v, -1};
-          if (ImGui::IsItemHovered()) table_hover_ = Link{-1, v, -1};
-          ImGui::PopID();
+          featureCell(vertexLabel(m, v), Link{-1, v, -1}, v, selected_, table_hover_);
           ImGui::TableNextColumn();
           ImGui::TextUnformatted(vec(x.position).c_str());
           ImGui::TableNextColumn();
