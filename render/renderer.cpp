@@ -374,7 +374,7 @@ struct Renderer::Impl {
   int width = 0, height = 0, samples = 0;
   // What the last frame drew, for ViewDraw::keep.
   struct Last {
-    bool valid = false, id_pass = false;
+    bool valid = false, id_pass = false, ids_from_color = false;
     Color background{};
     std::vector<std::array<int, 4>> viewports;
     std::vector<std::vector<TextItem>> text;  // per draw
@@ -463,16 +463,20 @@ struct Renderer::Impl {
     texture(oit_accum, GL_RGBA16F, GL_RGBA);
     texture(oit_weight, GL_R16F, GL_RED);
     glBindTexture(GL_TEXTURE_2D, 0);
-    glGenRenderbuffers(1, &oit_depth);
-    glBindRenderbuffer(GL_RENDERBUFFER, oit_depth);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, w, h);
+    // Translucent surfaces hide behind opaque ones: the OIT pass tests against the opaque
+    // pass's depth (it never writes depth). A single-sampled image lends it its own depth
+    // buffer; a multisampled one's is resolved into oit_depth before each translucent draw.
+    if (s > 1) {
+      glGenRenderbuffers(1, &oit_depth);
+      glBindRenderbuffer(GL_RENDERBUFFER, oit_depth);
+      glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, w, h);
+    }
     glGenFramebuffers(1, &oit_fbo);
     glBindFramebuffer(GL_FRAMEBUFFER, oit_fbo);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, oit_accum, 0);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, oit_weight, 0);
-    // Receives the opaque pass's depth, so translucent surfaces hide behind opaque ones.
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
-                              oit_depth);
+                              s > 1 ? oit_depth : ms_depth);
     const GLenum bufs[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
     glDrawBuffers(2, bufs);
     check("transparency (OIT)");
@@ -498,7 +502,23 @@ struct Renderer::Impl {
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
                               id_depth);
     check("render-ID");
+    if (s == 1) {
+      // FrameOptions::ids_from_color: the colour pass writes its ids into the ID pass's own
+      // image, as a second target of the (single-sampled) colour framebuffer.
+      glBindFramebuffer(GL_FRAMEBUFFER, ms_fbo);
+      glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_RENDERBUFFER, id_color);
+      colorTargets(false);
+      check("colour with ids");
+    }
     glBindRenderbuffer(GL_RENDERBUFFER, 0);
+  }
+
+  // The colour framebuffer's targets: its colour alone, or with the ids beside it (only while
+  // a frame takes its ids from the colour pass, and only for what the ID pass would draw).
+  bool color_ids = false;
+  void colorTargets(bool with_ids) {
+    const GLenum bufs[2] = {GL_COLOR_ATTACHMENT0, with_ids ? GL_COLOR_ATTACHMENT1 : GL_NONE};
+    glDrawBuffers(2, bufs);
   }
 
   void setViewport(const Viewport& v) {
@@ -680,23 +700,42 @@ struct Renderer::Impl {
     mark("colour: points");
     Rect oit;
     if (g.translucent.count && translucentRect(d, g.translucent, oit)) {
-      // The opaque depth, resolved to one sample, within this view (the scissor limits the blit).
-      const int vy = height - d.viewport.y - d.viewport.height;
-      glBindFramebuffer(GL_READ_FRAMEBUFFER, ms_fbo);
-      glBindFramebuffer(GL_DRAW_FRAMEBUFFER, oit_fbo);
-      glBlitFramebuffer(d.viewport.x, vy, d.viewport.x + d.viewport.width, vy + d.viewport.height,
-                        d.viewport.x, vy, d.viewport.x + d.viewport.width, vy + d.viewport.height,
-                        GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+      if (oit_depth) {
+        // The opaque depth, resolved to one sample, within this view (the scissor limits the
+        // blit). A sub-rectangle blit of a multisampled depth was tried and changed pixels at
+        // its left edge on llvmpipe; the whole view's is exact.
+        const int vy = height - d.viewport.y - d.viewport.height;
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, ms_fbo);
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, oit_fbo);
+        glBlitFramebuffer(d.viewport.x, vy, d.viewport.x + d.viewport.width, vy + d.viewport.height,
+                          d.viewport.x, vy, d.viewport.x + d.viewport.width, vy + d.viewport.height,
+                          GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+      }
       glBindFramebuffer(GL_FRAMEBUFFER, oit_fbo);
+      // Accumulation, its clears and the composite only inside the rectangle the translucent
+      // triangles project into: the same image (the scissor makes sure no fragment lands
+      // outside it), at the cost of the rectangle instead of the view.
+      // The clears reach one pixel further on every side: cleared exactly to the rectangle,
+      // llvmpipe left stale accumulation in its left column and bottom row, which changed
+      // the figures there (compared byte for byte). The extra pixels belong to this view or
+      // to one already composited.
+      {
+        // Within the image: a view may lie partly outside it (a pick's one-pixel image).
+        const int x0 = std::clamp(oit.x0 - 1, 0, width), x1 = std::clamp(oit.x1 + 1, 0, width),
+                  y0 = std::clamp(oit.y0 - 1, 0, height), y1 = std::clamp(oit.y1 + 1, 0, height);
+        glScissor(x0, y0, x1 - x0, y1 - y0);
+      }
       const float zero[4] = {0, 0, 0, 0}, one[4] = {0, 0, 0, 1};
       glClearBufferfv(GL_COLOR, 0, one);
       glClearBufferfv(GL_COLOR, 1, zero);
+      glScissor(oit.x0, oit.y0, oit.x1 - oit.x0, oit.y1 - oit.y0);
       glDepthMask(GL_FALSE);
       glEnable(GL_BLEND);
       glBlendFuncSeparate(GL_ONE, GL_ONE, GL_ZERO, GL_ONE_MINUS_SRC_ALPHA);
       drawTriangles(mesh_oit, d, g.translucent, true, kTranslucentBias);
       mark("colour: translucent (OIT)");
       glBindFramebuffer(GL_FRAMEBUFFER, ms_fbo);
+      if (color_ids) colorTargets(false);  // the composite is no geometry: ids stay
       glDisable(GL_DEPTH_TEST);
       glBlendFunc(GL_ONE, GL_SRC_ALPHA);
       composite.use();
@@ -707,15 +746,15 @@ struct Renderer::Impl {
       glUniform1i(composite.uniform("u_accum"), 0);
       glUniform1i(composite.uniform("u_weight"), 1);
       glBindVertexArray(empty_vao);
-      // The composite, a full-view pass, only where translucent fragments can be: elsewhere it
-      // would discard every pixel (nothing accumulated there).
-      glScissor(oit.x0, oit.y0, oit.x1 - oit.x0, oit.y1 - oit.y0);
+      // The composite, a full-view pass, only where translucent fragments can be (the scissor
+      // set above): elsewhere it would discard every pixel (nothing accumulated there).
       glDrawArrays(GL_TRIANGLES, 0, 3);
       mark("colour: OIT composite");
       glActiveTexture(GL_TEXTURE0);
       glDisable(GL_BLEND);
       glEnable(GL_DEPTH_TEST);
       glDepthMask(GL_TRUE);
+      if (color_ids) colorTargets(true);
       setViewport(d.viewport);
     }
     glDisable(GL_DEPTH_TEST);
@@ -870,7 +909,9 @@ Frame Renderer::render(const std::vector<ViewDraw>& views, const FrameOptions& o
   };
   std::vector<std::array<int, 4>> viewports;
   for (const ViewDraw& d : views) viewports.push_back(vpKey(d));
-  const bool same_targets = m.last.valid && m.last.id_pass == o.id_pass && m.last.background == o.background &&
+  const bool ids_from_color = o.id_pass && o.ids_from_color && m.samples == 1;
+  const bool same_targets = m.last.valid && m.last.id_pass == o.id_pass &&
+                            m.last.ids_from_color == ids_from_color && m.last.background == o.background &&
                             m.last.viewports == viewports && m.last.text.size() == views.size();
   std::vector<char> kept(views.size(), 0);
   bool any_kept = false;
@@ -903,7 +944,19 @@ Frame Renderer::render(const std::vector<ViewDraw>& views, const FrameOptions& o
     glScissor(0, 0, o.width, o.height);
   };
 
-  if (o.id_pass) {
+  // The ID image, read back from id_color (rows flipped to image order).
+  auto readIds = [&] {
+    frame.ids.width = o.width;
+    frame.ids.height = o.height;
+    std::vector<std::uint32_t> raw(size_t(o.width) * o.height);
+    glReadPixels(0, 0, o.width, o.height, GL_RED_INTEGER, GL_UNSIGNED_INT, raw.data());
+    frame.ids.ids.resize(raw.size());
+    for (int y = 0; y < o.height; ++y)
+      std::memcpy(&frame.ids.ids[size_t(y) * o.width], &raw[size_t(o.height - 1 - y) * o.width],
+                  size_t(o.width) * 4);
+    m.mark("id: readback");
+  };
+  if (o.id_pass && !ids_from_color) {
     glBindFramebuffer(GL_FRAMEBUFFER, m.id_fbo);
     glViewport(0, 0, o.width, o.height);
     glScissor(0, 0, o.width, o.height);
@@ -919,15 +972,7 @@ Frame Renderer::render(const std::vector<ViewDraw>& views, const FrameOptions& o
       m.width_scale = widthScale(views[i], o);
       m.idPass(views[i]);
     }
-    frame.ids.width = o.width;
-    frame.ids.height = o.height;
-    std::vector<std::uint32_t> raw(size_t(o.width) * o.height);
-    glReadPixels(0, 0, o.width, o.height, GL_RED_INTEGER, GL_UNSIGNED_INT, raw.data());
-    frame.ids.ids.resize(raw.size());
-    for (int y = 0; y < o.height; ++y)
-      std::memcpy(&frame.ids.ids[size_t(y) * o.width], &raw[size_t(o.height - 1 - y) * o.width],
-                  size_t(o.width) * 4);
-    m.mark("id: readback");
+    readIds();
   }
 
   glBindFramebuffer(GL_FRAMEBUFFER, m.ms_fbo);
@@ -938,10 +983,46 @@ Frame Renderer::render(const std::vector<ViewDraw>& views, const FrameOptions& o
   glClearStencil(0);
   glStencilMask(0xff);
   glDepthMask(GL_TRUE);
-  clearDrawn([] { glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT); });
+  clearDrawn([&] {
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    if (ids_from_color) {
+      m.colorTargets(true);
+      const GLuint zero[4] = {0, 0, 0, 0};
+      glClearBufferuiv(GL_COLOR, 1, zero);
+      m.colorTargets(false);
+    }
+  });
   m.mark("colour: clear");
   std::vector<std::vector<TextItem>> text(views.size());
   std::vector<ViewPanel> panels(views.size());
+  auto overlay = [&](size_t i) {
+    Frame one;
+    m.overlayPass(views[i], frame.views[i], o.id_pass ? &frame.ids : nullptr, o, one, int(i));
+    text[i] = std::move(one.text);
+    panels[i] = one.panels.at(0);
+  };
+  // Every draw's geometry first, then every view's labels and panel over it: text is never
+  // covered by a highlight drawn after its view, and the labels may read ids the colour pass
+  // wrote (ids_from_color) for the whole image.
+  m.color_ids = ids_from_color;
+  if (ids_from_color) m.colorTargets(true);
+  for (size_t i = 0; i < views.size(); ++i) {
+    if (kept[i]) continue;
+    m.setViewport(views[i].viewport);
+    m.width_scale = widthScale(views[i], o);
+    m.colorPass(views[i]);
+  }
+  if (ids_from_color) {
+    m.colorTargets(false);
+    m.color_ids = false;
+    glViewport(0, 0, o.width, o.height);
+    glScissor(0, 0, o.width, o.height);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, m.ms_fbo);
+    glReadBuffer(GL_COLOR_ATTACHMENT1);
+    readIds();
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    frame.ids_solid_only = true;
+  }
   for (size_t i = 0; i < views.size(); ++i) {
     if (kept[i]) {
       text[i] = m.last.text[i];
@@ -949,11 +1030,7 @@ Frame Renderer::render(const std::vector<ViewDraw>& views, const FrameOptions& o
     } else {
       m.setViewport(views[i].viewport);
       m.width_scale = widthScale(views[i], o);
-      m.colorPass(views[i]);
-      Frame one;
-      m.overlayPass(views[i], frame.views[i], o.id_pass ? &frame.ids : nullptr, o, one, int(i));
-      text[i] = std::move(one.text);
-      panels[i] = one.panels.at(0);
+      overlay(i);
     }
     frame.text.insert(frame.text.end(), text[i].begin(), text[i].end());
     frame.panels.push_back(panels[i]);
@@ -989,7 +1066,7 @@ Frame Renderer::render(const std::vector<ViewDraw>& views, const FrameOptions& o
   if (err != GL_NO_ERROR) throw Error("OpenGL", "error 0x" + std::to_string(err) + " while rendering");
   // ImGui drawn into the multisampled image (before_resolve) is not any view's: the next frame
   // draws everything again.
-  m.last = {!before_resolve, o.id_pass, o.background, std::move(viewports), std::move(text), std::move(panels)};
+  m.last = {!before_resolve, o.id_pass, ids_from_color, o.background, std::move(viewports), std::move(text), std::move(panels)};
   return frame;
 }
 

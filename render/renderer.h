@@ -74,6 +74,13 @@ struct FrameOptions {
   float width_scale = 0;
   LegendMode legend = LegendMode::Corner;  // where each view's title, legend and notes go
   bool id_pass = true;   // needed for anchored labels and Frame::ids
+  // With id_pass and one sample: Frame::ids written by the colour pass itself (a second target)
+  // instead of a separate ID pass, which draws every view's geometry a second time. That image
+  // holds, at every pixel, the id the ID pass gives there when it is solid geometry, lines,
+  // points or x-ray items, and 0 where the ID pass shows a translucent surface (which the
+  // colour pass blends without a depth of its own): enough for labels and panels, and for
+  // picking wherever it is not 0 (Frame::ids_solid_only). Ignored with more samples.
+  bool ids_from_color = false;
   bool read_color = true;
   // Finish the GL work after each pass and record its wall time in Frame::timings (profiling;
   // the glFinish calls make the frame itself slower).
@@ -120,6 +127,9 @@ struct ViewPanel {
 struct Frame {
   Image color;   // empty unless FrameOptions::read_color
   IdImage ids;   // empty unless FrameOptions::id_pass
+  // The ids came from the colour pass (FrameOptions::ids_from_color): translucent surfaces read
+  // 0, so a 0 there may hide one (a pick must ask the ID pass).
+  bool ids_solid_only = false;
   std::vector<ViewTransform> views;
   std::vector<TextItem> text;     // every label and panel line drawn
   std::vector<ViewPanel> panels;  // one per view

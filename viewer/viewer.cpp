@@ -855,7 +855,11 @@ std::uint32_t Viewer::pickId(double x, double y) {
   // labels need it anyway).
   std::vector<double> now = viewKey();
   now.push_back(double(scene_gen_));
-  if (now == ids_key_) return frame_.ids.at(px, py);
+  // Ids from the colour pass show no translucent surface: a 0 there asks the ID pass.
+  if (now == ids_key_) {
+    const std::uint32_t id = frame_.ids.at(px, py);
+    if (id != 0 || !ids_solid_only_) return id;
+  }
   // Otherwise an ID pass of one pixel: the view under the cursor drawn into a 1×1 target with
   // its viewport shifted so that pixel lands at (0, 0) — same camera and projection, so the id
   // is the one the full ID pass would show there, at a fraction of the fill cost.
@@ -1026,9 +1030,14 @@ void Viewer::renderFrame() {
       if (views_[size_t(v)].lit_gpu) draws.push_back({&views_[v].lit_scene, views_[size_t(v)].lit_gpu.get(), cam, vp, strip, keep});
     }
     render::FrameOptions fo = frameOptions();
-    // The full ID pass only where something reads it: anchored labels (models of at most
-    // max_labels faces) and screenshot-ids. Hover picking renders its own pixel (pickId).
-    fo.id_pass = labels_need_ids_ || (capture && !ids_path_.empty());
+    // The ID image where something reads it: anchored labels, screenshot-ids, and hover
+    // picking (pickId reads it while the views stay as drawn). Labels, panels and most picks
+    // need only the solid ids, which a single-sampled colour pass writes beside its colours
+    // without drawing the views again: then the image costs only its read-back, and is made
+    // every frame. Otherwise (MSAA) only for anchored labels, and picks render their own
+    // pixel. screenshot-ids writes the full ID pass.
+    fo.ids_from_color = !(capture && !ids_path_.empty());
+    fo.id_pass = labels_need_ids_ || samples_ == 1 || (capture && !ids_path_.empty());
     fo.read_color = capture;
     fo.profile = bench_ && bench_->profile && bench_->done >= bench_->warmup;
     // Panels go into the frame only for a screenshot (they are part of it); otherwise they are
@@ -1039,6 +1048,7 @@ void Viewer::renderFrame() {
     for (const auto& t : f.timings) bench_->addPass(t.pass, t.wall_ms);
     // The ID image keeps view 0 and view 1 as drawn; transforms of the highlight draws dropped.
     frame_.ids = std::move(f.ids);
+    ids_solid_only_ = f.ids_solid_only;
     frame_.color = std::move(f.color);
     frame_.views.clear();
     frame_.panels.clear();

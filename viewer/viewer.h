@@ -390,6 +390,7 @@ private:
   long long renders_ = 0;        // frames that rendered the views (not only the panels)
   long long scene_gen_ = 0;      // counts rebuildScenes
   bool labels_need_ids_ = false; // a scene has anchored labels: every render runs the ID pass
+  bool ids_solid_only_ = false;  // frame_.ids came from the colour pass (no translucent ids)
   std::vector<double> ids_key_;  // view key + scene_gen_ of frame_.ids; empty when stale
   std::vector<double> pick_key_; // the same plus the cursor pixel of the last pick
   std::unique_ptr<render::Renderer> pick_renderer_;  // its own 1×1 targets (one-pixel ID pass)

@@ -2,10 +2,16 @@
 // with ViewDraw::keep keeps the last frame's pixels, IDs and text while the other views are drawn
 // again — the frame equals a full render; the keep is refused (everything drawn) after a size
 // change or a frame with panels drawn into it. The translucent pass, limited to where its
-// triangles project, still covers a surface that runs behind the eye.
+// triangles project, still covers a surface that runs behind the eye. Ids taken from the colour
+// pass (FrameOptions::ids_from_color) are the ID pass's, less its translucent surfaces.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
+#include <string>
+
+#include "core/dual_model.h"
+#include "render/model_scene.h"
 
 #include "render/gl.h"
 #include "render/ids.h"
@@ -67,10 +73,11 @@ long differing(const Frame& f, const Frame& g, int x0, int x1) {
   return n;
 }
 
-void expectSameFrame(const Frame& f, const Frame& g) {
+// Same colours, text and panels, and (with `ids`) the same ID image.
+void expectSameFrame(const Frame& f, const Frame& g, bool ids = true) {
   ASSERT_EQ(f.color.rgba.size(), g.color.rgba.size());
   EXPECT_TRUE(f.color.rgba == g.color.rgba) << differing(f, g, 0, f.color.width) << " bytes differ";
-  EXPECT_TRUE(f.ids.ids == g.ids.ids);
+  if (ids) EXPECT_TRUE(f.ids.ids == g.ids.ids);
   ASSERT_EQ(f.text.size(), g.text.size());
   for (size_t i = 0; i < f.text.size(); ++i) {
     EXPECT_EQ(f.text[i].text, g.text[i].text);
@@ -158,4 +165,89 @@ TEST(ViewCache, TranslucentSurfaceRunningBehindTheEyeIsDrawnWhole) {
   }
   const auto* top = f.color.pixel(100, 5);  // above the horizon: background
   EXPECT_LT(std::abs(int(top[0]) - int(top[1])), 10);
+}
+
+namespace {
+
+// The ids a scene's translucent triangles carry, and those its other geometry carries.
+std::set<std::uint32_t> translucentIds(const Scene& s) {
+  std::set<std::uint32_t> out;
+  for (const auto& v : s.translucent) out.insert(v.id);
+  return out;
+}
+std::set<std::uint32_t> solidIds(const Scene& s) {
+  std::set<std::uint32_t> out;
+  for (const auto& v : s.opaque) out.insert(v.id);
+  for (const auto* list : {&s.points, &s.xray_points})
+    for (const auto& p : *list) out.insert(p.id);
+  for (const auto* list : {&s.lines, &s.xray_lines})
+    for (const auto& l : *list) out.insert(l.id);
+  return out;
+}
+
+// `from_color` against the ID pass's `full`: equal wherever the ID pass shows something other
+// than a translucent surface, 0 where it shows a surface only translucent triangles carry (an
+// id carried by both may read either).
+void expectIdsOfTheColourPass(const Frame& from_color, const Frame& full, const std::set<std::uint32_t>& translucent,
+                              const std::set<std::uint32_t>& solid) {
+  ASSERT_TRUE(from_color.ids_solid_only);
+  ASSERT_FALSE(full.ids_solid_only);
+  ASSERT_EQ(from_color.ids.ids.size(), full.ids.ids.size());
+  long equal_solid = 0, zero_translucent = 0, wrong = 0;
+  for (size_t i = 0; i < full.ids.ids.size(); ++i) {
+    const std::uint32_t a = from_color.ids.ids[i], b = full.ids.ids[i];
+    if (translucent.count(b) && !solid.count(b)) {
+      zero_translucent += a == 0;
+      wrong += a != 0;
+    } else if (translucent.count(b) && a == 0) {
+      continue;
+    } else if (a == b) {
+      equal_solid += b != 0;
+    } else {
+      ++wrong;
+    }
+  }
+  EXPECT_EQ(wrong, 0);
+  EXPECT_GT(equal_solid, 1000) << "no solid geometry in view: the test shows nothing";
+  EXPECT_GT(zero_translucent, 100) << "no translucent surface in view: the test shows nothing";
+}
+
+}  // namespace
+
+TEST(ViewCache, IdsFromTheColourPassAreTheIdPassLessTranslucentSurfaces) {
+  DG_REQUIRE_GL();
+  // The Fig. 1 object and its dual (faces, edges, vertices, dual points and edges, the
+  // translucent dual faces and polar, anchored labels), and the sample scene with an x-ray point.
+  const DualModel m = loadDualModel(std::string(DUALGRASP_SOURCE_DIR) + "/assets/fig1-offcentre-notch.obj");
+  const Scene real = buildRealScene(m), dual = buildDualScene(m);
+  Scene sample = sampleScene({0.8f, 0.7f, 0.3f, 1});
+  for (auto& v : sample.translucent) v.id = makeId(IdKind::Hull, 999);  // no other geometry's id
+  addPoint(sample.xray_points, Vec3(0, -0.5, -0.5), {0.1f, 0.6f, 0.6f, 1}, 6.0f, makeId(IdKind::GraspPoint, 3));
+  const GpuScene g_real(real), g_dual(dual), g_sample(sample);
+  const int w = 900, h = 300;
+  const std::vector<ViewDraw> views = {
+      {&real, &g_real, fitCamera({}, real.radius, 1.0), {0, 0, 300, h}},
+      {&dual, &g_dual, fitCamera({}, 1.2 * dual.radius, 1.0), {300, 0, 300, h}},
+      {&sample, &g_sample, cameraAt(20), {600, 0, 300, h}}};
+  std::set<std::uint32_t> translucent, solid;
+  for (const Scene* s : {&real, &dual, static_cast<const Scene*>(&sample)}) {
+    translucent.merge(translucentIds(*s));
+    solid.merge(solidIds(*s));
+  }
+  Renderer a, b;  // separate targets: neither frame keeps anything of the other
+  FrameOptions o = options(w, h);
+  const Frame full = a.render(views, o);
+  o.ids_from_color = true;
+  const Frame from_color = b.render(views, o);
+  expectIdsOfTheColourPass(from_color, full, translucent, solid);
+  // The colours, the labels shown (their visibility reads the ids) and the panels are the same.
+  expectSameFrame(from_color, full, false);
+  EXPECT_GT(from_color.text.size(), 10u);
+
+  // With more samples the option is ignored: the ID pass runs, ids complete.
+  o.samples = 4;
+  const Frame ms = b.render(views, o);
+  EXPECT_FALSE(ms.ids_solid_only);
+  o.ids_from_color = false;
+  EXPECT_TRUE(ms.ids.ids == a.render(views, o).ids.ids);
 }
