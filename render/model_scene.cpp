@@ -656,15 +656,20 @@ Scene buildDualScene(const DualModel& m, const Overlay& ov, const DualSceneOptio
     s.legend.push_back({kFail, "failing features"});
   if (!ov.highlight_faces.empty() || !ov.highlight_vertices.empty() || !ov.highlight_edges.empty())
     s.legend.push_back({kHighlight, "highlighted", LegendEntry::Shape::Dot});
-  if (r0 > 0) {
-    char buf[128];
-    std::snprintf(buf, sizeof buf, "radial compression beyond r0 = %.3g:", r0);
-    s.notes.push_back(buf);
-    s.notes.push_back("|p| -> r0(1 + ln(|p|/r0)), directions kept");
-  } else {
-    s.notes.push_back("no radial compression (true scale)");
-  }
+  for (std::string& n : compressionNotes(r0)) s.notes.push_back(std::move(n));
   return s;
+}
+
+std::vector<std::string> compressionNotes(double r0, bool lines_bend) {
+  if (!(r0 > 0)) return {"no radial compression (true scale)"};
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "radial compression beyond r0 = %.3g:", r0);
+  std::vector<std::string> out = {buf, "|p| -> r0(1 + ln(|p|/r0)), directions kept"};
+  if (lines_bend) {
+    out.back() += ";";
+    out.push_back("so dual lines bend beyond r0");
+  }
+  return out;
 }
 
 }  // namespace dg::render

@@ -104,6 +104,10 @@ double dualCompressRadius(const DualModel& model, const DualSceneOptions& option
 // The display position of dual-space point p under radial compression with radius r0 (r0 ≤ 0:
 // identity). Keeps the direction; monotone in |p|.
 Vec3 compressDual(const Vec3& p, double r0);
+// The dual view's note lines on that compression: r0 and the rule when r0 > 0, else "no radial
+// compression (true scale)". `lines_bend` adds that dual lines bend beyond r0 (the 2-D view
+// draws a vertex's dual line whole).
+std::vector<std::string> compressionNotes(double r0, bool lines_bend = false);
 
 // The polar of the convex hull (§5.6, Def 5.6.1): its vertices are the hull facets' dual points,
 // one face per hull vertex (dual points of the facets around it, in cyclic order). Hull

@@ -271,15 +271,7 @@ Scene buildPlaneDualScene(const DualModel& m, const Overlay& ov, const DualScene
   s.legend.push_back({{0.1f, 0.1f, 0.1f, 1}, "dual origin", LegendEntry::Shape::Dot});
   if (!ov.highlight_faces.empty() || !ov.highlight_edges.empty())
     s.legend.push_back({kHighlight, "highlighted", LegendEntry::Shape::Dot});
-  if (r0 > 0) {
-    char buf[128];
-    std::snprintf(buf, sizeof buf, "radial compression beyond r0 = %.3g:", r0);
-    s.notes.push_back(buf);
-    s.notes.push_back("|p| -> r0(1 + ln(|p|/r0)), directions kept;");
-    s.notes.push_back("so dual lines bend beyond r0");
-  } else {
-    s.notes.push_back("no radial compression (true scale)");
-  }
+  for (std::string& n : compressionNotes(r0, true)) s.notes.push_back(std::move(n));
   return s;
 }
 
