@@ -1,9 +1,12 @@
 #include "app/model_json.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <string_view>
 
@@ -118,57 +121,57 @@ void putNested(std::ostream& out, const Json& j, int level, std::string& scratch
 // of a large document went into building and dumping those).
 class ElementWriter {
 public:
-  ElementWriter(std::ostream& out, const std::string& source) : out_(out), source_(source) { buf_.reserve(kFlush + 4096); }
+  ElementWriter(std::ostream& out, const std::string& source)
+      : out_(out), source_(source), buf_(new char[kCapacity]), end_(buf_.get()) {}
   void flush() {
-    out_.write(buf_.data(), std::streamsize(buf_.size()));
-    buf_.clear();
+    out_.write(buf_.get(), std::streamsize(end_ - buf_.get()));
+    end_ = buf_.get();
   }
-  void raw(std::string_view s) {
-    buf_.append(s);
-    if (buf_.size() > kFlush) flush();
-  }
+  void raw(std::string_view s) { append(s.data(), s.size()); }
   void line(int indent) {
-    buf_ += '\n';
-    buf_.append(size_t(indent), ' ');
+    room(size_t(indent) + 1);
+    *end_++ = '\n';
+    end_ = std::fill_n(end_, indent, ' ');
   }
   void number(double x) {
     if (!std::isfinite(x)) throw Error(source_, "internal error: a non-finite number reached the output");
-    char t[64];
-    buf_.append(t, nlohmann::detail::to_chars(t, t + sizeof t, x));
+    room(kNumber);
+    end_ = nlohmann::detail::to_chars(end_, end_ + kNumber, x);
   }
   void integer(long long v) {
-    char t[24];
-    buf_.append(t, std::to_chars(t, t + sizeof t, v).ptr);
+    room(kNumber);
+    end_ = std::to_chars(end_, end_ + kNumber, v).ptr;
   }
-  void boolean(bool b) { buf_.append(b ? "true" : "false"); }
+  void boolean(bool b) { b ? append("true", 4) : append("false", 5); }
   void string(const std::string& s) {
     bool plain = true;
     for (unsigned char c : s) plain = plain && c >= 0x20 && c < 0x7f && c != '"' && c != '\\';
     if (plain) {
-      buf_ += '"';
-      buf_ += s;
-      buf_ += '"';
+      put('"');
+      append(s.data(), s.size());
+      put('"');
     } else {
-      buf_ += Json(s).dump(-1, ' ', false, Json::error_handler_t::replace);
+      const std::string quoted = Json(s).dump(-1, ' ', false, Json::error_handler_t::replace);
+      append(quoted.data(), quoted.size());
     }
   }
   // "key": at the start of a member line of an object at `indent` (first: no comma before).
   void key(const char* k, int indent, bool first) {
-    if (!first) buf_ += ',';
+    if (!first) put(',');
     line(indent + 1);
-    buf_ += '"';
-    buf_ += k;
-    buf_.append("\": ");
+    put('"');
+    append(k, std::strlen(k));
+    append("\": ", 3);
   }
   void close(char bracket, int indent) {
     line(indent);
-    buf_ += bracket;
+    put(bracket);
   }
   // As vec(): −0 written as 0.
   void vec(const Vec3& v, int indent) {
-    buf_ += '[';
+    put('[');
     for (int k = 0; k < 3; ++k) {
-      if (k) buf_ += ',';
+      if (k) put(',');
       line(indent + 1);
       number(v[k] + 0.0);
     }
@@ -176,20 +179,20 @@ public:
   }
   template <class Ints>
   void ints(const Ints& v, int indent) {
-    if (v.empty()) return buf_.append("[]"), void();
-    buf_ += '[';
+    if (v.empty()) return append("[]", 2);
+    put('[');
     for (size_t i = 0; i < v.size(); ++i) {
-      if (i) buf_ += ',';
+      if (i) put(',');
       line(indent + 1);
       integer(v[i]);
     }
     close(']', indent);
   }
   void intLists(const std::vector<std::vector<int>>& v, int indent) {
-    if (v.empty()) return buf_.append("[]"), void();
-    buf_ += '[';
+    if (v.empty()) return append("[]", 2);
+    put('[');
     for (size_t i = 0; i < v.size(); ++i) {
-      if (i) buf_ += ',';
+      if (i) put(',');
       line(indent + 1);
       ints(v[i], indent + 1);
     }
@@ -199,7 +202,7 @@ public:
   // The elements, as faceJson / vertexJson / edgeJson / hullFacetJson, at `indent`.
   void face(const DualModel& m, size_t i, int indent) {
     const Face& f = m.faces[i];
-    buf_ += '{';
+    put('{');
     key("id", indent, true), integer((long long)i);
     key("name", indent, false), string(f.name);
     key("dual", indent, false), vec(f.dual, indent + 1);
@@ -213,7 +216,7 @@ public:
     close('}', indent);
   }
   void vertex(const DualModel& m, size_t i, int indent) {
-    buf_ += '{';
+    put('{');
     key("id", indent, true), integer((long long)i);
     key("position", indent, false), vec(m.vertices[i].position, indent + 1);
     key("faces", indent, false), ints(m.vertices[i].faces, indent + 1);
@@ -221,18 +224,18 @@ public:
     close('}', indent);
   }
   void edge(const Edge& e, int indent) {
-    buf_ += '{';
+    put('{');
     key("vertices", indent, true), ints(e.vertices, indent + 1);
     key("faces", indent, false), ints(e.faces, indent + 1);
     key("convex", indent, false), boolean(e.convex);
     close('}', indent);
   }
   void hullFacet(const HullFacet& h, int indent) {
-    buf_ += '{';
+    put('{');
     key("dual", indent, true), vec(h.dual, indent + 1);
     key("face", indent, false);
     if (h.face >= 0) integer(h.face);
-    else buf_.append("null");
+    else append("null", 4);
     key("faces", indent, false), ints(h.faces, indent + 1);
     key("area", indent, false), number(h.area);
     close('}', indent);
@@ -241,27 +244,50 @@ public:
   // A member "key": [ ... ] of an object whose members sit at `level`.
   template <class Element>
   void array(const char* name, size_t n, int level, Element element) {
-    buf_.append(size_t(level), ' ');
-    buf_ += '"';
-    buf_ += name;
-    buf_.append("\": ");
-    if (n == 0) return buf_.append("[]"), void();
-    buf_.append("[\n");
+    indent(level);
+    put('"');
+    append(name, std::strlen(name));
+    append("\": ", 3);
+    if (n == 0) return append("[]", 2);
+    append("[\n", 2);
     for (size_t i = 0; i < n; ++i) {
-      buf_.append(size_t(level) + 1, ' ');
+      indent(level + 1);
       element(i, level + 1);
-      buf_.append(i + 1 < n ? ",\n" : "\n");
-      if (buf_.size() > kFlush) flush();
+      i + 1 < n ? append(",\n", 2) : put('\n');
     }
-    buf_.append(size_t(level), ' ');
-    buf_ += ']';
+    indent(level);
+    put(']');
   }
 
 private:
-  static constexpr size_t kFlush = 1 << 16;
+  // The text goes into a fixed buffer written to the stream whenever the next piece would not
+  // fit (where the writes fall does not change the bytes); each piece checks for its room once.
+  static constexpr size_t kCapacity = 1 << 16;
+  static constexpr size_t kNumber = 64;  // the longest number to_chars writes, with room to spare
+  void room(size_t n) {
+    if (size_t(buf_.get() + kCapacity - end_) < n) flush();
+  }
+  void put(char c) {
+    room(1);
+    *end_++ = c;
+  }
+  void append(const char* s, size_t n) {
+    if (n > kCapacity / 2) {  // a very long name: straight to the stream
+      flush();
+      out_.write(s, std::streamsize(n));
+      return;
+    }
+    room(n);
+    end_ = std::copy_n(s, n, end_);
+  }
+  void indent(int n) {
+    room(size_t(n));
+    end_ = std::fill_n(end_, n, ' ');
+  }
   std::ostream& out_;
   const std::string& source_;
-  std::string buf_;
+  std::unique_ptr<char[]> buf_;
+  char* end_;
 };
 
 void requireFiniteVec(const Vec3& v, const std::string& what) {

@@ -225,7 +225,7 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
   // (12 and 4 MB of fresh pages at a million triangles).
   model.mesh.triangles = std::move(centred.triangles);
   model.triangle_face = std::move(faces.tri_face);
-  model.vertices = modelVertexTable(model.mesh.positions, vtable, mv);
+  model.vertices = modelVertexTable(model.mesh.positions, std::move(vtable), mv);
   // Steps 1–3's tables are not read below: released before the edges and the hull placement,
   // where the build's memory peaks.
   const double merge_margin = faces.decision_margin;

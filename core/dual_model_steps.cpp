@@ -555,11 +555,17 @@ std::vector<Face> modelFaces(const TriangleMesh& fm, const std::vector<int>& twi
 
 std::vector<Vertex> modelVertexTable(const std::vector<Vec3>& model_positions, const VertexTable& table,
                                      const ModelVertices& mv) {
+  VertexTable copy{table.faces, {}};
+  return modelVertexTable(model_positions, std::move(copy), mv);
+}
+
+std::vector<Vertex> modelVertexTable(const std::vector<Vec3>& model_positions, VertexTable&& table,
+                                     const ModelVertices& mv) {
   std::vector<Vertex> out(size_t(mv.count));
   for (size_t v = 0; v < mv.id.size(); ++v)
     if (mv.id[v] >= 0) {
       out[size_t(mv.id[v])].position = model_positions[v];
-      out[size_t(mv.id[v])].faces = table.faces[v];
+      out[size_t(mv.id[v])].faces = std::move(table.faces[v]);
     }
   return out;
 }

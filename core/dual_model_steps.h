@@ -123,6 +123,10 @@ std::vector<Face> modelFaces(const TriangleMesh& mesh, const std::vector<int>& t
                              const Vec3& origin);
 std::vector<Vertex> modelVertexTable(const std::vector<Vec3>& model_positions, const VertexTable& table,
                                      const ModelVertices& vertices);
+// The same, the face lists moved out of `table` (the build's last read of them: no second copy of
+// half a million small lists).
+std::vector<Vertex> modelVertexTable(const std::vector<Vec3>& model_positions, VertexTable&& table,
+                                     const ModelVertices& vertices);
 
 // ---- 8. Edges (§3.1.2): one per pair of consecutive loop vertices, kept from the side of the
 // lower face id; convex when the loop direction runs along n_f × n_g.
