@@ -11,6 +11,8 @@
 #include "core/error.h"
 #include "core/dual_model_steps.h"
 #include "core/feature_names.h"
+#include "core/mesh_steps.h"
+#include "core/self_intersection.h"
 #include "core/polygon.h"
 
 namespace dg {
@@ -75,7 +77,11 @@ std::vector<int> DualModel::faceVertices(int f) const {
   return out;
 }
 
-DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) {
+namespace {
+
+// buildDualModel, with the twins of the mesh's half-edges when the caller has them (loadDualModel
+// from prepareMesh's own matching); empty: matched here.
+DualModel buildModel(const LoadedMesh& loaded, const ModelOptions& options, std::vector<int> twin) {
   const TriangleMesh& file_mesh = loaded.mesh;  // file frame
   const int nt = int(file_mesh.triangles.size());
   const int nv = int(file_mesh.positions.size());
@@ -123,9 +129,12 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
   // A surface with no reflex edge between its triangles may be convex: its hull then comes from
   // its own faces (decided after step 3), and qhull runs only when that fails.
   const HullOptions hopt{tol.coplanar_angle, tol.coplanar_offset};  // the raised offset
-  HalfEdges he = matchHalfEdges(fm.triangles, nv);
-  if (he.defects.count() > 0) throw Error("mesh is not closed (internal)");  // prepareMesh's promise
-  const bool maybe_convex = noReflexEdge(fm, he.twin, off_tol);
+  if (twin.size() != 3 * fm.triangles.size()) {
+    HalfEdges he = matchHalfEdges(fm.triangles, nv);
+    if (he.defects.count() > 0) throw Error("mesh is not closed (internal)");  // prepareMesh's promise
+    twin = std::move(he.twin);
+  }
+  const bool maybe_convex = noReflexEdge(fm, twin, off_tol);
   constexpr int kParallelHullVertices = 2000;
   std::future<std::vector<HullFacet>> hull_job;
   if (!maybe_convex)
@@ -133,15 +142,15 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
                           [&fm, hopt] { return convexHull(fm.positions, hopt); });
 
   // ---- 1. Planar faces (§3.1): coplanar triangles merged, planes fitted, equal planes classed.
-  PlanarFaces faces = mergeCoplanarTriangles(fm, he.twin, tol, diag, model.precision.positionError());
+  PlanarFaces faces = mergeCoplanarTriangles(fm, twin, tol, diag, model.precision.positionError());
   const int nf = faces.size();
   const std::vector<PlaneFit>& plane = faces.plane;
 
   // ---- 2. Vertex table (§3.1.2).
-  VertexTable vtable = vertexTable(fm, he, faces);
+  VertexTable vtable = vertexTable(fm, twin, faces);
 
   // ---- 3. Boundary loops and model vertices (§3.1.2).
-  FaceLoops loops = boundaryLoops(fm, he.twin, faces);
+  FaceLoops loops = boundaryLoops(fm, twin, faces);
   ModelVertices mv = modelVertices(fm, vtable, loops);
   model.dropped_boundary_points = mv.dropped;
 
@@ -150,7 +159,7 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
   double volume = 0;
   const Vec3 centroid = volumeCentroid(fm, &volume);
   model.volume = volume;
-  const bool convex_surface = maybe_convex && facesFormConvexSurface(fm, he.twin, faces, loops, centroid, off_tol);
+  const bool convex_surface = maybe_convex && facesFormConvexSurface(fm, twin, faces, loops, centroid, off_tol);
   std::vector<HullFacet> hull_file;
   if (convex_surface) {
     hull_file = hullOfConvexFaces(fm, faces);
@@ -220,7 +229,7 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
   // ---- 7. Everything into the model frame: mesh, face table, vertex table.
   model.mesh.positions.resize(nv);
   for (int v = 0; v < nv; ++v) model.mesh.positions[v] = model.frame.toModel(fm.positions[v]);
-  model.faces = modelFaces(fm, he.twin, faces, loops, mv, R, origin);
+  model.faces = modelFaces(fm, twin, faces, loops, mv, R, origin);
   // The last reads of the centred triangles and of the faces' triangle map: moved, not copied
   // (12 and 4 MB of fresh pages at a million triangles).
   model.mesh.triangles = std::move(centred.triangles);
@@ -230,7 +239,7 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
   // where the build's memory peaks.
   const double merge_margin = faces.decision_margin;
   faces = PlanarFaces{};
-  he = HalfEdges{};
+  twin = std::vector<int>{};
   vtable = VertexTable{};
   loops = FaceLoops{};
   mv = ModelVertices{};
@@ -255,12 +264,38 @@ DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) 
   return model;
 }
 
+}  // namespace
+
+DualModel buildDualModel(const LoadedMesh& loaded, const ModelOptions& options) { return buildModel(loaded, options, {}); }
+
 DualModel loadDualModel(const std::string& path, const ModelOptions& options) {
   LoadOptions lo;
   lo.weld = options.tolerances.weld;
   lo.degenerate_area = options.tolerances.degenerate_area;
   lo.body = options.body;
-  return buildDualModel(loadMesh(path, lo), options);
+  // loadMesh + buildDualModel, with loadMesh's last step, the self-intersection search, run
+  // beside the build: both only read the prepared body, and the build's steps are mostly serial
+  // while the search fills every core. The search's verdict still comes first: a
+  // self-intersecting body throws its error whatever the build did, as loadMesh would have.
+  mesh_steps::UncheckedBody body = mesh_steps::prepareBody(importMesh(path), path, lo, true);
+  const TriangleMesh& mesh = body.loaded.mesh;
+  auto search = [&] { return requireNoSelfIntersection(mesh, path, body.contact, body.hint); };
+  constexpr size_t kBesideTriangles = 20000;  // below, a thread costs about what it saves
+  if (mesh.triangles.size() < kBesideTriangles) {
+    body.loaded.self_intersection_checked = search();
+    return buildModel(body.loaded, options, std::move(body.twin));
+  }
+  std::future<bool> checked = std::async(std::launch::async, search);
+  DualModel model;
+  std::exception_ptr failed;
+  try {
+    model = buildModel(body.loaded, options, std::move(body.twin));
+  } catch (...) {
+    failed = std::current_exception();
+  }
+  model.self_intersection_checked = checked.get();  // rethrows the search's error
+  if (failed) std::rethrow_exception(failed);
+  return model;
 }
 
 }  // namespace dg

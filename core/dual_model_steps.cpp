@@ -197,21 +197,28 @@ std::vector<int> planeClasses(const std::vector<PlaneFit>& plane, double angle, 
 // seen from outside. From half-edge v→a of triangle (v,a,b), the next triangle around v is
 // the one holding v→b, the twin of b→v.
 VertexTable vertexTable(const TriangleMesh& fm, const HalfEdges& he, const PlanarFaces& faces) {
+  return vertexTable(fm, he.twin, faces);
+}
+
+VertexTable vertexTable(const TriangleMesh& fm, const std::vector<int>& twin, const PlanarFaces& faces) {
   const int nv = int(fm.positions.size());
+  // The smallest half-edge leaving each vertex (HalfEdges::firstOutgoing), −1 for none.
+  std::vector<int> first_out(size_t(nv), -1);
+  for (int h = 3 * int(fm.triangles.size()); h-- > 0;) first_out[size_t(halfEdgeFrom(fm.triangles, h))] = h;
   VertexTable out;
   std::vector<std::vector<int>>& vfaces = out.faces;
   vfaces.resize(nv);
   out.planes.assign(nv, 0);
   std::vector<int> seen;
   for (int v = 0; v < nv; ++v) {
-    int h0 = he.firstOutgoing(v);
+    int h0 = first_out[size_t(v)];
     if (h0 < 0) continue;
     auto& fl = vfaces[v];
     int h = h0;
     do {
       int f = faces.tri_face[h / 3];
       if (fl.empty() || fl.back() != f) fl.push_back(f);
-      h = he.twin[prevHalfEdge(h)];
+      h = twin[size_t(prevHalfEdge(h))];
     } while (h != h0);
     while (fl.size() > 1 && fl.front() == fl.back()) fl.pop_back();
     seen.clear();

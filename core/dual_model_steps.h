@@ -50,6 +50,8 @@ struct VertexTable {
   std::vector<int> planes;              // per mesh vertex: distinct plane classes among them
 };
 VertexTable vertexTable(const TriangleMesh& mesh, const HalfEdges& he, const PlanarFaces& faces);
+// The same from the twins alone (each vertex's walk starts at its smallest outgoing half-edge).
+VertexTable vertexTable(const TriangleMesh& mesh, const std::vector<int>& twin, const PlanarFaces& faces);
 
 // ---- 3. Boundary loops and model vertices (§3.1.2).
 // Per face, its boundary loops as half-edges (those whose twin lies in another face), each in

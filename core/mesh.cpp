@@ -176,9 +176,12 @@ TriangleMesh importMesh(const std::string& path) {
   return out;
 }
 
-LoadedMesh prepareMesh(const TriangleMesh& raw, const std::string& source,
-                       const LoadOptions& options) {
-  LoadedMesh result;
+namespace mesh_steps {
+
+UncheckedBody prepareBody(const TriangleMesh& raw, const std::string& source, const LoadOptions& options,
+                          bool keep_twins) {
+  UncheckedBody body;
+  LoadedMesh& result = body.loaded;
   result.source = source;
   result.mesh.precision = raw.precision;
   result.raw_vertices = static_cast<int>(raw.positions.size());
@@ -247,13 +250,22 @@ LoadedMesh prepareMesh(const TriangleMesh& raw, const std::string& source,
 
   // 8. Extract the chosen body, vertex ids by first occurrence in its triangles.
   extractBody(tri, pos, bodies, chosen, acc[chosen].v6 < 0, result.mesh);
-  const TriangleMesh& m = result.mesh;
   // The dual model assumes a simple polyhedron; crossings within the contact tolerance (never
   // below the input's rounding, core/precision.h) are contact.
   const Tolerances asked{.weld = options.weld}, used = effectiveTolerances(asked, diag, raw.precision);
-  result.self_intersection_checked =
-      requireNoSelfIntersection(m, source, used.on_plane * diag, roundingHint(asked, used, raw.precision));
-  return result;
+  body.contact = used.on_plane * diag;
+  body.hint = roundingHint(asked, used, raw.precision);
+  if (keep_twins) body.twin = bodyTwins(he.twin, bodies, chosen, acc[chosen].v6 < 0);
+  return body;
+}
+
+}  // namespace mesh_steps
+
+LoadedMesh prepareMesh(const TriangleMesh& raw, const std::string& source, const LoadOptions& options) {
+  UncheckedBody body = prepareBody(raw, source, options);
+  body.loaded.self_intersection_checked =
+      requireNoSelfIntersection(body.loaded.mesh, source, body.contact, body.hint);
+  return std::move(body.loaded);
 }
 
 LoadedMesh loadMesh(const std::string& path, const LoadOptions& options) {

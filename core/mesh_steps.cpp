@@ -275,4 +275,24 @@ void extractBody(const TriangleList& tri, const std::vector<Vec3>& pos, const Bo
   }
 }
 
+std::vector<int> bodyTwins(const std::vector<int>& twin, const Bodies& bodies, int chosen, bool flip) {
+  const size_t nt = bodies.of.size();
+  std::vector<int> renumbered(nt, -1);
+  int count = 0;
+  for (size_t t = 0; t < nt; ++t)
+    if (bodies.of[t] == chosen) renumbered[t] = count++;
+  // extractBody's flip swaps corners 1 and 2: half-edge k of (a, b, c) runs, reversed, as
+  // half-edge 2 − k of (a, c, b).
+  auto corner = [flip](int k) { return flip ? 2 - k : k; };
+  std::vector<int> out(3 * size_t(count));
+  for (size_t t = 0; t < nt; ++t) {
+    if (renumbered[t] < 0) continue;
+    for (int k = 0; k < 3; ++k) {
+      const int h = twin[3 * t + size_t(k)];  // a twin lies in the same body
+      out[3 * size_t(renumbered[t]) + size_t(corner(k))] = 3 * renumbered[size_t(h / 3)] + corner(h % 3);
+    }
+  }
+  return out;
+}
+
 }  // namespace dg::mesh_steps

@@ -67,4 +67,23 @@ std::vector<int> bodiesByVolume(const std::vector<BodyMeasure>& bodies);
 void extractBody(const TriangleList& triangles, const std::vector<Vec3>& positions, const Bodies& bodies,
                  int body, bool flip, TriangleMesh& out);
 
+// 8'. The twins (core/half_edges.h) of the body that extractBody makes, from those of the whole
+// surface: its triangles keep their order, and a flipped triangle (a, c, b) has its half-edges
+// 0, 1, 2 where (a, b, c) had 2, 1, 0. Equal to matchHalfEdges on the extracted body, without
+// matching again.
+std::vector<int> bodyTwins(const std::vector<int>& twin, const Bodies& bodies, int body, bool flip);
+
+// Steps 1–8 of prepareMesh: the chosen body, welded, closed and outward, not yet searched for
+// self-intersection (core/self_intersection.h); `contact` (file units) and `hint` are what
+// prepareMesh passes to requireNoSelfIntersection for it. loadDualModel runs that search beside
+// the model build, which reads the same body.
+struct UncheckedBody {
+  LoadedMesh loaded;  // self_intersection_checked not yet known (true)
+  double contact = 0;
+  std::string hint;
+  std::vector<int> twin;  // with keep_twins: loaded.mesh's twins (bodyTwins), for the model build
+};
+UncheckedBody prepareBody(const TriangleMesh& raw, const std::string& source, const LoadOptions& options,
+                          bool keep_twins = false);
+
 }  // namespace dg::mesh_steps

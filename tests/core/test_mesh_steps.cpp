@@ -135,3 +135,20 @@ TEST(MeshSteps, BodiesMeasuredOrderedAndExtracted) {
   EXPECT_NEAR(signedVolume(out), 8.0, 1e-12);  // outward again
   EXPECT_EQ(out.triangles[0][0], 0);           // renumbered from 0 by first occurrence
 }
+
+// Step 8': the twins carried over to an extracted body are those a new matching finds on it,
+// for the second body (renumbered triangles, flipped) and for the first (in place, as it is).
+TEST(MeshSteps, BodyTwinsAreTheExtractedBodysOwn) {
+  TriangleMesh m = twoCubes();
+  for (size_t t = 12; t < 24; ++t) std::swap(m.triangles[t][1], m.triangles[t][2]);  // the big one inward
+  const HalfEdges he = matchHalfEdges(m.triangles, int(m.positions.size()));
+  const Bodies bodies = connectedBodies(m.triangles, he.twin);
+  for (const int body : {0, 1}) {
+    const bool flip = body == 1;
+    TriangleMesh out;
+    extractBody(m.triangles, m.positions, bodies, body, flip, out);
+    const HalfEdges own = matchHalfEdges(out.triangles, int(out.positions.size()));
+    ASSERT_EQ(own.defects.count(), 0);
+    EXPECT_EQ(bodyTwins(he.twin, bodies, body, flip), own.twin) << "body " << body;
+  }
+}
