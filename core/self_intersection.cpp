@@ -323,27 +323,22 @@ public:
     boxes_.resize(size_t(nt));
     order_.resize(size_t(nt));
     loose_.resize(size_t(nt));
-    area2_.resize(size_t(nt));
-    normal_.resize(size_t(nt));
-    for (int t = 0; t < nt; ++t) {
-      const auto& T = m.triangles[size_t(t)];
-      for (int k = 0; k < 3; ++k) {
-        const int v = T[size_t(k)];
-        corners_[size_t(t)][size_t(k)] = canon_[size_t(v)];
-        boxes_[size_t(t)].add(m.positions[size_t(v)]);
+    parallelChunks(size_t(nt), 20000, [&](size_t begin, size_t end) {
+      for (size_t t = begin; t < end; ++t) {
+        const auto& T = m.triangles[t];
+        for (int k = 0; k < 3; ++k) {
+          const int v = T[size_t(k)];
+          corners_[t][size_t(k)] = canon_[size_t(v)];
+          boxes_[t].add(m.positions[size_t(v)]);
+        }
+        // A triangle is a loose fit of its box when it covers little of the box's largest face
+        // (a long, thin triangle across the box's diagonal, as in a fan): then the triangle
+        // itself, not its box, is tested against other boxes.
+        Vec3 ext = boxes_[t].hi - boxes_[t].lo;
+        std::sort(ext.data(), ext.data() + 3);
+        loose_[t] = !(crossOf(int(t)).norm() >= 0.25 * ext[1] * ext[2]);
       }
-      // A triangle is a loose fit of its box when it covers little of the box's largest face (a
-      // long, thin triangle across the box's diagonal, as in a fan): then the triangle itself,
-      // not its box, is tested against other boxes.
-      Vec3 ext = boxes_[size_t(t)].hi - boxes_[size_t(t)].lo;
-      std::sort(ext.data(), ext.data() + 3);
-      const double twice_area =
-          (m.positions[size_t(T[1])] - m.positions[size_t(T[0])]).cross(m.positions[size_t(T[2])] - m.positions[size_t(T[0])]).norm();
-      loose_[size_t(t)] = !(twice_area >= 0.25 * ext[1] * ext[2]);
-      const Vec3 n = (m.positions[size_t(T[1])] - m.positions[size_t(T[0])]).cross(m.positions[size_t(T[2])] - m.positions[size_t(T[0])]);
-      area2_[size_t(t)] = std::isfinite(twice_area) ? twice_area : 0;
-      normal_[size_t(t)] = twice_area > 0 && std::isfinite(twice_area) ? Vec3(n / twice_area) : Vec3::UnitX();
-    }
+    });
   }
 
   std::optional<SelfIntersection> run() {
@@ -373,6 +368,18 @@ public:
   }
 
 private:
+  // Twice triangle t's area, 0 when not finite; its unit normal (x for a degenerate triangle).
+  // Computed where needed (the hierarchy's build), not stored: two arrays less a triangle.
+  Vec3 crossOf(int t) const {
+    const auto& T = m_.triangles[size_t(t)];
+    const auto& P = m_.positions;
+    return (P[size_t(T[1])] - P[size_t(T[0])]).cross(P[size_t(T[2])] - P[size_t(T[0])]);
+  }
+  double twiceArea(int t) const {
+    const double a = crossOf(t).norm();
+    return std::isfinite(a) ? a : 0;
+  }
+
   bool has(int t, int v) const {
     const auto& c = corners_[size_t(t)];
     return c[0] == v || c[1] == v || c[2] == v;
@@ -542,11 +549,13 @@ private:
   std::array<Vec3, 3> triangleAxes(int t) const {
     const auto& T = m_.triangles[size_t(t)];
     const auto& P = m_.positions;
-    if (!(area2_[size_t(t)] > 0)) return {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()};
+    const Vec3 c = crossOf(t);
+    const double twice_area = c.norm();
+    if (!(twice_area > 0) || !std::isfinite(twice_area)) return {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ()};
     Vec3 e = P[size_t(T[1])] - P[size_t(T[0])];
     for (const Vec3& f : {Vec3(P[size_t(T[2])] - P[size_t(T[1])]), Vec3(P[size_t(T[0])] - P[size_t(T[2])])})
       if (f.squaredNorm() > e.squaredNorm()) e = f;
-    const Vec3& n = normal_[size_t(t)];
+    const Vec3 n = c / twice_area;
     e = (e - n * n.dot(e)).normalized();
     return {n, e, n.cross(e)};
   }
@@ -626,8 +635,9 @@ private:
       int big = order_[size_t(begin)];
       for (int i = begin; i < end; ++i) {
         const int t = order_[size_t(i)];
-        if (area2_[size_t(t)] > n.largest) {
-          n.largest = area2_[size_t(t)];
+        const double area2 = twiceArea(t);
+        if (area2 > n.largest) {
+          n.largest = area2;
           big = t;
         }
       }
@@ -880,8 +890,6 @@ private:
   std::vector<std::array<int, 3>> corners_;  // each triangle's corners as canonical vertex ids
   std::vector<Box> boxes_;
   std::vector<char> loose_;  // the triangle fills little of its box (see the constructor)
-  std::vector<double> area2_;  // twice each triangle's area
-  std::vector<Vec3> normal_;   // its unit normal (x for a degenerate one)
   std::vector<Node> nodes_;
 };
 
