@@ -126,6 +126,11 @@ PlanarFaces mergeCoplanarTriangles(const TriangleMesh& fm, const std::vector<int
 
   std::vector<std::vector<int>>& face_tris = out.triangles;
   face_tris.resize(nf);
+  {
+    std::vector<int> count(size_t(nf), 0);  // each list allocated once, at its size
+    for (int t = 0; t < nt; ++t) ++count[size_t(tri_face[t])];
+    for (int f = 0; f < nf; ++f) face_tris[size_t(f)].reserve(size_t(count[size_t(f)]));
+  }
   for (int t = 0; t < nt; ++t) face_tris[tri_face[t]].push_back(t);
 
   // Plane of each face fitted to all of its vertices (file frame; DESIGN.md: fit to all).
@@ -209,11 +214,11 @@ VertexTable vertexTable(const TriangleMesh& fm, const std::vector<int>& twin, co
   std::vector<std::vector<int>>& vfaces = out.faces;
   vfaces.resize(nv);
   out.planes.assign(nv, 0);
-  std::vector<int> seen;
+  std::vector<int> seen, fl;  // fl: the walk's list, copied out at its size (one allocation)
   for (int v = 0; v < nv; ++v) {
     int h0 = first_out[size_t(v)];
     if (h0 < 0) continue;
-    auto& fl = vfaces[v];
+    fl.clear();
     int h = h0;
     do {
       int f = faces.tri_face[h / 3];
@@ -221,6 +226,7 @@ VertexTable vertexTable(const TriangleMesh& fm, const std::vector<int>& twin, co
       h = twin[size_t(prevHalfEdge(h))];
     } while (h != h0);
     while (fl.size() > 1 && fl.front() == fl.back()) fl.pop_back();
+    vfaces[size_t(v)].assign(fl.begin(), fl.end());
     seen.clear();
     for (int f : fl) seen.push_back(faces.plane_class[f]);
     std::sort(seen.begin(), seen.end());
@@ -238,12 +244,13 @@ FaceLoops boundaryLoops(const TriangleMesh& fm, const std::vector<int>& twin, co
   for (int h = 0; h < 3 * nt; ++h) is_boundary[h] = tri_face[h / 3] != tri_face[twin[h] / 3];
   FaceLoops loops_he(nf);  // half-edges per loop
   std::vector<char> used(3 * nt, 0);
+  std::vector<int> loop;  // the walk's list, copied out at its size (one allocation)
   for (int f = 0; f < nf; ++f) {
     for (int t : faces.triangles[f])
       for (int k = 0; k < 3; ++k) {
         int h0 = 3 * t + k;
         if (!is_boundary[h0] || used[h0]) continue;
-        std::vector<int> loop;
+        loop.clear();
         int h = h0;
         do {
           used[h] = 1;
@@ -252,7 +259,7 @@ FaceLoops boundaryLoops(const TriangleMesh& fm, const std::vector<int>& twin, co
           while (!is_boundary[g]) g = nextHalfEdge(twin[g]);  // rotate about the end vertex
           h = g;
         } while (h != h0 && !used[h]);
-        loops_he[f].push_back(std::move(loop));
+        loops_he[f].emplace_back(loop.begin(), loop.end());
       }
   }
   return loops_he;

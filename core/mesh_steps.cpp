@@ -259,6 +259,10 @@ std::vector<int> bodiesByVolume(const std::vector<BodyMeasure>& acc) {
 void extractBody(const TriangleList& tri, const std::vector<Vec3>& pos, const Bodies& bodies, int chosen,
                  bool flip, TriangleMesh& m) {
   std::vector<int> newId(pos.size(), -1);
+  // Reserved at the body's size: grown by doubling, the arrays were copied a dozen times.
+  const size_t count = size_t(std::count(bodies.of.begin(), bodies.of.end(), chosen));
+  m.triangles.reserve(m.triangles.size() + count);
+  m.positions.reserve(m.positions.size() + std::min(pos.size(), 3 * count));
   for (size_t t = 0; t < tri.size(); ++t) {
     if (bodies.of[t] != chosen) continue;
     std::array<int, 3> out{};
