@@ -11,6 +11,7 @@
 #include "core/dual_model.h"
 #include "core/error.h"
 #include "mesh_factory.h"
+#include "temp_dir.h"
 
 using namespace dg;
 using namespace dg::test;
@@ -330,4 +331,73 @@ TEST(Topology, CapsFannedFromOneCentre) {
   for (const Vertex& v : m.vertices) EXPECT_EQ(v.faces.size(), 3u);
   EXPECT_EQ(std::count_if(m.edges.begin(), m.edges.end(), [](const Edge& e) { return !e.convex; }), n / 2);
   EXPECT_FALSE(m.convex);
+}
+
+namespace {
+
+// A UV sphere of `rings` latitude rings, 2·rings points each, poles fanned (outward).
+TriangleMesh uvSphereForLoad(int rings, double radius) {
+  const int per = 2 * rings;
+  TriangleMesh m;
+  m.positions.push_back(Vec3(0, 0, radius));
+  for (int r = 1; r < rings; ++r)
+    for (int s = 0; s < per; ++s) {
+      const double th = std::numbers::pi * r / rings, ph = 2 * std::numbers::pi * s / per;
+      m.positions.push_back(radius * Vec3(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)));
+    }
+  m.positions.push_back(Vec3(0, 0, -radius));
+  const int south = int(m.positions.size()) - 1;
+  auto at = [&](int r, int s) { return 1 + (r - 1) * per + (s % per); };
+  for (int s = 0; s < per; ++s) m.triangles.push_back({0, at(1, s), at(1, s + 1)});
+  for (int r = 1; r + 1 < rings; ++r)
+    for (int s = 0; s < per; ++s) {
+      m.triangles.push_back({at(r, s), at(r + 1, s), at(r + 1, s + 1)});
+      m.triangles.push_back({at(r, s), at(r + 1, s + 1), at(r, s + 1)});
+    }
+  for (int s = 0; s < per; ++s) m.triangles.push_back({south, at(rings - 1, s + 1), at(rings - 1, s)});
+  return m;
+}
+
+}  // namespace
+
+// loadDualModel runs the self-intersection search beside the build and hands the build the
+// half-edge twins of prepareMesh: on a body large enough for that path (25 280 triangles) it
+// builds the model that buildDualModel(loadMesh(...)) builds, and a self-intersecting body (the
+// north pole pushed out through the south cap) is refused with loadMesh's own message.
+TEST(DualModel, LoadDualModelMatchesLoadMeshThenBuild) {
+  TempDir dir;
+  const std::string clear = dir.file("sphere.stl").string();
+  writeBinaryStl(uvSphereForLoad(80, 50), clear);
+  const DualModel a = loadDualModel(clear), b = buildDualModel(loadMesh(clear));
+  ASSERT_EQ(a.faces.size(), b.faces.size());
+  ASSERT_GT(a.faces.size(), 1000u);
+  for (size_t f = 0; f < a.faces.size(); ++f) {
+    EXPECT_EQ(a.faces[f].loops, b.faces[f].loops) << f;
+    EXPECT_EQ(a.faces[f].neighbors, b.faces[f].neighbors) << f;
+    EXPECT_EQ(a.faces[f].dual, b.faces[f].dual) << f;
+  }
+  ASSERT_EQ(a.vertices.size(), b.vertices.size());
+  for (size_t v = 0; v < a.vertices.size(); ++v) EXPECT_EQ(a.vertices[v].faces, b.vertices[v].faces) << v;
+  ASSERT_EQ(a.edges.size(), b.edges.size());
+  for (size_t e = 0; e < a.edges.size(); ++e) EXPECT_EQ(a.edges[e].faces, b.edges[e].faces) << e;
+  EXPECT_EQ(a.hull.size(), b.hull.size());
+  EXPECT_TRUE(a.self_intersection_checked);
+
+  TriangleMesh pierced = uvSphereForLoad(80, 50);
+  pierced.positions[0] = Vec3(0, 0, -60);  // the north pole's fan now crosses the south cap
+  const std::string bad = dir.file("pierced.stl").string();
+  writeBinaryStl(pierced, bad);
+  std::string expected;
+  try {
+    loadMesh(bad);
+  } catch (const Error& e) {
+    expected = e.what();
+  }
+  ASSERT_NE(expected.find("intersects itself"), std::string::npos) << expected;
+  try {
+    loadDualModel(bad);
+    ADD_FAILURE() << "a self-intersecting body was accepted";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()), expected);
+  }
 }
