@@ -365,6 +365,12 @@ std::vector<HullFacet> hullOfConvexFaces(const TriangleMesh& fm, const PlanarFac
   const Buckets by_class = bucketBy(nf, size_t(nf), [&](int f) { return faces.plane_class[size_t(f)]; });
   surface.triangles.reserve(fm.triangles.size());
   surface.faces.reserve(size_t(nf));
+  // At most one plane a face: reserved once (a million-face sphere has as many planes).
+  surface.first.reserve(size_t(nf) + 1);
+  surface.face_first.reserve(size_t(nf) + 1);
+  surface.outward.reserve(size_t(nf));
+  surface.fitted.reserve(size_t(nf));
+  surface.offset.reserve(size_t(nf));
   for (size_t c = 0; c < size_t(nf); ++c) {
     const int b = by_class.first[c], e = by_class.first[c + 1];
     if (b == e) continue;
