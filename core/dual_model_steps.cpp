@@ -126,6 +126,11 @@ PlanarFaces mergeCoplanarTriangles(const TriangleMesh& fm, const std::vector<int
 
   std::vector<std::vector<int>>& face_tris = out.triangles;
   face_tris.resize(nf);
+  {
+    std::vector<int> count(size_t(nf), 0);  // each list allocated once, at its size
+    for (int t = 0; t < nt; ++t) ++count[size_t(tri_face[t])];
+    for (int f = 0; f < nf; ++f) face_tris[size_t(f)].reserve(size_t(count[size_t(f)]));
+  }
   for (int t = 0; t < nt; ++t) face_tris[tri_face[t]].push_back(t);
 
   // Plane of each face fitted to all of its vertices (file frame; DESIGN.md: fit to all).
@@ -197,23 +202,31 @@ std::vector<int> planeClasses(const std::vector<PlaneFit>& plane, double angle, 
 // seen from outside. From half-edge v→a of triangle (v,a,b), the next triangle around v is
 // the one holding v→b, the twin of b→v.
 VertexTable vertexTable(const TriangleMesh& fm, const HalfEdges& he, const PlanarFaces& faces) {
+  return vertexTable(fm, he.twin, faces);
+}
+
+VertexTable vertexTable(const TriangleMesh& fm, const std::vector<int>& twin, const PlanarFaces& faces) {
   const int nv = int(fm.positions.size());
+  // The smallest half-edge leaving each vertex (HalfEdges::firstOutgoing), −1 for none.
+  std::vector<int> first_out(size_t(nv), -1);
+  for (int h = 3 * int(fm.triangles.size()); h-- > 0;) first_out[size_t(halfEdgeFrom(fm.triangles, h))] = h;
   VertexTable out;
   std::vector<std::vector<int>>& vfaces = out.faces;
   vfaces.resize(nv);
   out.planes.assign(nv, 0);
-  std::vector<int> seen;
+  std::vector<int> seen, fl;  // fl: the walk's list, copied out at its size (one allocation)
   for (int v = 0; v < nv; ++v) {
-    int h0 = he.firstOutgoing(v);
+    int h0 = first_out[size_t(v)];
     if (h0 < 0) continue;
-    auto& fl = vfaces[v];
+    fl.clear();
     int h = h0;
     do {
       int f = faces.tri_face[h / 3];
       if (fl.empty() || fl.back() != f) fl.push_back(f);
-      h = he.twin[prevHalfEdge(h)];
+      h = twin[size_t(prevHalfEdge(h))];
     } while (h != h0);
     while (fl.size() > 1 && fl.front() == fl.back()) fl.pop_back();
+    vfaces[size_t(v)].assign(fl.begin(), fl.end());
     seen.clear();
     for (int f : fl) seen.push_back(faces.plane_class[f]);
     std::sort(seen.begin(), seen.end());
@@ -231,12 +244,13 @@ FaceLoops boundaryLoops(const TriangleMesh& fm, const std::vector<int>& twin, co
   for (int h = 0; h < 3 * nt; ++h) is_boundary[h] = tri_face[h / 3] != tri_face[twin[h] / 3];
   FaceLoops loops_he(nf);  // half-edges per loop
   std::vector<char> used(3 * nt, 0);
+  std::vector<int> loop;  // the walk's list, copied out at its size (one allocation)
   for (int f = 0; f < nf; ++f) {
     for (int t : faces.triangles[f])
       for (int k = 0; k < 3; ++k) {
         int h0 = 3 * t + k;
         if (!is_boundary[h0] || used[h0]) continue;
-        std::vector<int> loop;
+        loop.clear();
         int h = h0;
         do {
           used[h] = 1;
@@ -245,7 +259,7 @@ FaceLoops boundaryLoops(const TriangleMesh& fm, const std::vector<int>& twin, co
           while (!is_boundary[g]) g = nextHalfEdge(twin[g]);  // rotate about the end vertex
           h = g;
         } while (h != h0 && !used[h]);
-        loops_he[f].push_back(std::move(loop));
+        loops_he[f].emplace_back(loop.begin(), loop.end());
       }
   }
   return loops_he;
@@ -351,6 +365,12 @@ std::vector<HullFacet> hullOfConvexFaces(const TriangleMesh& fm, const PlanarFac
   const Buckets by_class = bucketBy(nf, size_t(nf), [&](int f) { return faces.plane_class[size_t(f)]; });
   surface.triangles.reserve(fm.triangles.size());
   surface.faces.reserve(size_t(nf));
+  // At most one plane a face: reserved once (a million-face sphere has as many planes).
+  surface.first.reserve(size_t(nf) + 1);
+  surface.face_first.reserve(size_t(nf) + 1);
+  surface.outward.reserve(size_t(nf));
+  surface.fitted.reserve(size_t(nf));
+  surface.offset.reserve(size_t(nf));
   for (size_t c = 0; c < size_t(nf); ++c) {
     const int b = by_class.first[c], e = by_class.first[c + 1];
     if (b == e) continue;
@@ -555,11 +575,17 @@ std::vector<Face> modelFaces(const TriangleMesh& fm, const std::vector<int>& twi
 
 std::vector<Vertex> modelVertexTable(const std::vector<Vec3>& model_positions, const VertexTable& table,
                                      const ModelVertices& mv) {
+  VertexTable copy{table.faces, {}};
+  return modelVertexTable(model_positions, std::move(copy), mv);
+}
+
+std::vector<Vertex> modelVertexTable(const std::vector<Vec3>& model_positions, VertexTable&& table,
+                                     const ModelVertices& mv) {
   std::vector<Vertex> out(size_t(mv.count));
   for (size_t v = 0; v < mv.id.size(); ++v)
     if (mv.id[v] >= 0) {
       out[size_t(mv.id[v])].position = model_positions[v];
-      out[size_t(mv.id[v])].faces = table.faces[v];
+      out[size_t(mv.id[v])].faces = std::move(table.faces[v]);
     }
   return out;
 }

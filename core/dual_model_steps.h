@@ -50,6 +50,8 @@ struct VertexTable {
   std::vector<int> planes;              // per mesh vertex: distinct plane classes among them
 };
 VertexTable vertexTable(const TriangleMesh& mesh, const HalfEdges& he, const PlanarFaces& faces);
+// The same from the twins alone (each vertex's walk starts at its smallest outgoing half-edge).
+VertexTable vertexTable(const TriangleMesh& mesh, const std::vector<int>& twin, const PlanarFaces& faces);
 
 // ---- 3. Boundary loops and model vertices (§3.1.2).
 // Per face, its boundary loops as half-edges (those whose twin lies in another face), each in
@@ -122,6 +124,10 @@ std::vector<Face> modelFaces(const TriangleMesh& mesh, const std::vector<int>& t
                              const FaceLoops& loops, const ModelVertices& vertices, const Mat3& R,
                              const Vec3& origin);
 std::vector<Vertex> modelVertexTable(const std::vector<Vec3>& model_positions, const VertexTable& table,
+                                     const ModelVertices& vertices);
+// The same, the face lists moved out of `table` (the build's last read of them: no second copy of
+// half a million small lists).
+std::vector<Vertex> modelVertexTable(const std::vector<Vec3>& model_positions, VertexTable&& table,
                                      const ModelVertices& vertices);
 
 // ---- 8. Edges (§3.1.2): one per pair of consecutive loop vertices, kept from the side of the
