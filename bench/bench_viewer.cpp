@@ -155,11 +155,16 @@ int main(int argc, char** argv) {
   // sphere's ripple makes each of its ~100 000 triangles its own face.
   const std::string origin_part = (dir / "sphere-100k.stl").string();
   writeSphereStl(origin_part, 320, 160);
+  // The handle is pressed first and the worker left to get ready (a user's hover and press take
+  // longer than that), then dragged: `drag-origin 0 0 hold` / `wait-origin`.
+  const std::string press = "drag-origin 0 0 hold\nwait-origin\n";
   add(runViewer("fig1-offcentre-notch.obj", "",
-                "open " + fig1 + "\nwait-frames 5\nbench-frames " + f + " origin\nbench-frames " + f + " orbit\nquit\n", dir, size));
+                "open " + fig1 + "\nwait-frames 5\n" + press + "bench-frames " + f + " origin\nbench-frames " + f + " orbit\nquit\n",
+                dir, size));
   add(runViewer("sphere 100k faces (generated)", "",
-                "open " + origin_part + "\nwait-frames 5\nbench-frames " + f + " origin\nbench-frames " + f + " orbit\nquit\n", dir,
-                size));
+                "open " + origin_part + "\nwait-frames 5\n" + press + "bench-frames " + f + " origin\nbench-frames " + f +
+                    " orbit\nquit\n",
+                dir, size));
   std::printf("\n| model | faces | frames | median ms | p95 ms | max ms | view renders | origin updates shown | re-dualize ms each | of which dual scene, FPO counts |\n");
   std::printf("|---|---:|---|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const Row& r : rows) {

@@ -76,14 +76,25 @@ std::array<int, 2> boxEdgeFaces(int a, int b) {
 
 Vec3 projectToPlane(const Vec3& p, const Vec3& n, double d) { return p - (n.dot(p) - d) * n; }
 
+// drawEdge's rule with its cosine taken once, for the loops that ask it of every edge.
+struct EdgeRule {
+  EdgeRule(const DualModel& m, int all_edges_up_to, double feature_angle_deg)
+      : all(int(m.edges.size()) <= all_edges_up_to), cos_feature(std::cos(feature_angle_deg * std::numbers::pi / 180.0)) {}
+  bool operator()(const DualModel& m, int e) const {
+    if (all) return true;
+    const Edge& edge = m.edges.at(size_t(e));
+    const Vec3& a = m.faces.at(size_t(edge.faces[0])).normal;
+    const Vec3& b = m.faces.at(size_t(edge.faces[1])).normal;
+    return a.dot(b) <= cos_feature;
+  }
+  bool all;
+  double cos_feature;
+};
+
 }  // namespace
 
 bool drawEdge(const DualModel& model, int e, int all_edges_up_to, double feature_angle_deg) {
-  if (int(model.edges.size()) <= all_edges_up_to) return true;
-  const Edge& edge = model.edges.at(size_t(e));
-  const Vec3& a = model.faces.at(size_t(edge.faces[0])).normal;
-  const Vec3& b = model.faces.at(size_t(edge.faces[1])).normal;
-  return a.dot(b) <= std::cos(feature_angle_deg * std::numbers::pi / 180.0);
+  return EdgeRule(model, all_edges_up_to, feature_angle_deg)(model, e);
 }
 
 Vec3 faceAnchor(const DualModel& model, int f) {
@@ -209,9 +220,13 @@ std::vector<std::vector<int>> sharedDualPoints(const DualModel& m) {
   constexpr double kRel = 1e-9;
   double longest = 0;
   for (const Face& f : m.faces) longest = std::max(longest, f.dual.norm());
+  // By x, each with its face (a sort of plain pairs; the groups found do not depend on how
+  // equal x are ordered).
+  std::vector<std::pair<double, int>> xs(static_cast<size_t>(n));
   std::vector<int> by_x(static_cast<size_t>(n)), parent(static_cast<size_t>(n));
-  for (int k = 0; k < n; ++k) by_x[size_t(k)] = parent[size_t(k)] = k;
-  std::sort(by_x.begin(), by_x.end(), [&](int a, int b) { return m.faces[size_t(a)].dual.x() < m.faces[size_t(b)].dual.x(); });
+  for (int k = 0; k < n; ++k) xs[size_t(k)] = {m.faces[size_t(k)].dual.x(), k}, parent[size_t(k)] = k;
+  std::sort(xs.begin(), xs.end());
+  for (int k = 0; k < n; ++k) by_x[size_t(k)] = xs[size_t(k)].second;
   auto root = [&](int k) {
     while (parent[size_t(k)] != k) k = parent[size_t(k)] = parent[size_t(parent[size_t(k)])];
     return k;
@@ -294,12 +309,13 @@ Scene buildRealScene(const DualModel& m, const Overlay& ov, const RealSceneOptio
   int shown_edges = 0;
   if (o.edges) {
     const float w = m.edges.size() > 20000 ? 1.2f : 1.6f;
+    const EdgeRule drawn(m, o.all_edges_up_to, o.feature_angle_deg);
     for (int e = 0; e < int(m.edges.size()); ++e) {
       const Edge& edge = m.edges[size_t(e)];
       const Vec3& a = m.vertices.at(size_t(edge.vertices[0])).position;
       const Vec3& b = m.vertices.at(size_t(edge.vertices[1])).position;
       const bool fail = contains(ov.fail_edges, e), high = contains(ov.highlight_edges, e);
-      if (!fail && !high && !drawEdge(m, e, o.all_edges_up_to, o.feature_angle_deg)) continue;
+      if (!fail && !high && !drawn(m, e)) continue;
       ++shown_edges;
       any_concave |= !edge.convex;
       if (fail) addLine(s.lines, a, b, kFail, 4.5f, makeId(IdKind::Edge, e));
@@ -457,8 +473,22 @@ Scene buildRealScene(const DualModel& m, const Overlay& ov, const RealSceneOptio
 // ------------------------------------------------------------------ dual view
 
 Scene buildDualScene(const DualModel& m, const Overlay& ov, const DualSceneOptions& o) {
-  if (o.plane) return buildPlaneDualScene(m, ov, o);
   Scene s;
+  buildDualScene(s, m, ov, o);
+  return s;
+}
+
+void buildDualScene(Scene& s, const DualModel& m, const Overlay& ov, const DualSceneOptions& o) {
+  if (o.plane) return void(s = buildPlaneDualScene(m, ov, o));
+  // Every part is written again from the model; only the vectors' storage is kept (a drag of the
+  // origin builds this scene at every step: a fresh 100 k-face scene is mostly page faults).
+  for (auto* v : {&s.opaque, &s.translucent}) v->clear();
+  for (auto* v : {&s.lines, &s.xray_lines}) v->clear();
+  for (auto* v : {&s.points, &s.xray_points}) v->clear();
+  s.decals.clear();
+  s.labels.clear();
+  s.legend.clear();
+  s.notes.clear();
   s.title = "Dual view";
   const double r0 = dualCompressRadius(m, o);
   auto show = [&](const Vec3& p) { return compressDual(p, r0); };
@@ -487,9 +517,9 @@ Scene buildDualScene(const DualModel& m, const Overlay& ov, const DualSceneOptio
   }
   if (o.dual_edges) {
     const float w = m.edges.size() > 20000 ? 0.9f : 1.4f;
+    const EdgeRule drawn(m, o.all_edges_up_to, o.feature_angle_deg);
     for (int e = 0; e < int(m.edges.size()); ++e) {
-      const bool keep = contains(ov.fail_edges, e) || contains(ov.highlight_edges, e) ||
-                        drawEdge(m, e, o.all_edges_up_to, o.feature_angle_deg);
+      const bool keep = contains(ov.fail_edges, e) || contains(ov.highlight_edges, e) || drawn(m, e);
       if (!keep) continue;
       const std::array<Vec3, 2> dual = m.dualEdge(e);  // the model's dual edge (§3.1.2)
       Vec3 a = show(dual[0]), b = show(dual[1]);
@@ -626,8 +656,11 @@ Scene buildDualScene(const DualModel& m, const Overlay& ov, const DualSceneOptio
       for (int f : groups[g]) area[g] += m.faces[size_t(f)].area;
     std::vector<size_t> order(groups.size());
     for (size_t g = 0; g < order.size(); ++g) order[g] = g;
-    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return area[a] > area[b]; });
-    if (order.size() > size_t(o.max_labels)) order.resize(size_t(o.max_labels));
+    // Largest first, equal areas in group order; only the first max_labels are sorted.
+    auto larger = [&](size_t a, size_t b) { return area[a] > area[b] || (area[a] == area[b] && a < b); };
+    const size_t keep = std::min(order.size(), size_t(o.max_labels));
+    std::partial_sort(order.begin(), order.begin() + std::ptrdiff_t(keep), order.end(), larger);
+    order.resize(keep);
     for (size_t g : order) {
       const std::vector<int>& faces = groups[g];
       Label l{show(m.faces[size_t(faces[0])].dual), dualPointLabel(m, faces), kText,
@@ -664,7 +697,6 @@ Scene buildDualScene(const DualModel& m, const Overlay& ov, const DualSceneOptio
   } else {
     s.notes.push_back("no radial compression (true scale)");
   }
-  return s;
 }
 
 }  // namespace dg::render

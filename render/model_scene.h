@@ -114,5 +114,10 @@ Scene buildRealScene(const DualModel& model, const Overlay& overlay = {},
                      const RealSceneOptions& options = {});
 Scene buildDualScene(const DualModel& model, const Overlay& overlay = {},
                      const DualSceneOptions& options = {});
+// The same scene written into `scene`, whatever it held: equal to buildDualScene's result (the
+// same function writes both), reusing the vectors' storage. The origin drag builds the dual view
+// this way at every step, into a scene the window has let go of.
+void buildDualScene(Scene& scene, const DualModel& model, const Overlay& overlay = {},
+                    const DualSceneOptions& options = {});
 
 }  // namespace dg::render

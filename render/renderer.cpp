@@ -151,18 +151,33 @@ void upload(GpuScene::Buffer& b, const std::vector<T>& data) {
   b.count = int(data.size());
 }
 
-void uploadTriangles(GpuScene::Buffer& b, const std::vector<TriangleVertex>& v) {
-  upload(b, v);
+// The vertices' bounding box (GpuScene::Buffer::lo, hi).
+void bound(GpuScene::Buffer& b, const std::vector<TriangleVertex>& v) {
+  b.lo = b.hi = Eigen::Vector3f::Zero();
   for (size_t i = 0; i < v.size(); ++i) {
     const Eigen::Vector3f p(v[i].position[0], v[i].position[1], v[i].position[2]);
     b.lo = i ? Eigen::Vector3f(b.lo.cwiseMin(p)) : p;
     b.hi = i ? Eigen::Vector3f(b.hi.cwiseMax(p)) : p;
   }
+}
+
+void uploadTriangles(GpuScene::Buffer& b, const std::vector<TriangleVertex>& v) {
+  upload(b, v);
+  bound(b, v);
   const size_t s = sizeof(TriangleVertex);
   attrib(0, 3, s, offsetof(TriangleVertex, position), false, 0);
   attrib(1, 3, s, offsetof(TriangleVertex, normal), false, 0);
   attrib(2, 4, s, offsetof(TriangleVertex, color), false, 0);
   attrib(3, 1, s, offsetof(TriangleVertex, id), true, 0);
+}
+
+// Instances [first, first + n) of `v` as `texels` RGBA32F texels each and one uint id each.
+template <class T, class Pack>
+void packChunk(const std::vector<T>& v, size_t first, size_t n, int texels, Pack pack, std::vector<float>& data,
+               std::vector<std::uint32_t>& ids) {
+  data.assign(n * size_t(texels) * 4, 0.0f);
+  ids.resize(n);
+  for (size_t i = 0; i < n; ++i) ids[i] = pack(v[first + i], &data[i * size_t(texels) * 4]);
 }
 
 // Packs `n` instances of `texels` RGBA32F texels each (plus one uint id) into buffer-texture
@@ -178,9 +193,7 @@ void uploadPulled(GpuScene::Pulled& out, const std::vector<T>& v, int texels, Pa
   std::vector<std::uint32_t> ids;
   for (size_t first = 0; first < v.size(); first += per_chunk) {
     const size_t n = std::min(per_chunk, v.size() - first);
-    data.assign(n * size_t(texels) * 4, 0.0f);
-    ids.resize(n);
-    for (size_t i = 0; i < n; ++i) ids[i] = pack(v[first + i], &data[i * size_t(texels) * 4]);
+    packChunk(v, first, n, texels, pack, data, ids);
     GpuScene::Pulled::Chunk c;
     c.count = int(n);
     auto make = [](GLuint& buf, GLuint& tex, GLenum format, const void* bytes, size_t size) {
@@ -199,26 +212,44 @@ void uploadPulled(GpuScene::Pulled& out, const std::vector<T>& v, int texels, Pa
   glBindTexture(GL_TEXTURE_BUFFER, 0);
 }
 
-// Line: (a, width), (b, 0), colour.
-void uploadLines(GpuScene::Pulled& b, const std::vector<LineInstance>& v) {
-  uploadPulled(b, v, 3, [](const LineInstance& l, float* d) {
-    std::copy(l.a, l.a + 3, d);
-    d[3] = l.width;
-    std::copy(l.b, l.b + 3, d + 4);
-    std::copy(l.color, l.color + 4, d + 8);
-    return l.id;
-  });
+// Replaces the instances of `out`, made by uploadPulled from as many instances, in place: the
+// same chunks, each packed again and written over its buffers.
+template <class T, class Pack>
+void replacePulled(GpuScene::Pulled& out, const std::vector<T>& v, int texels, Pack pack) {
+  std::vector<float> data;
+  std::vector<std::uint32_t> ids;
+  size_t first = 0;
+  for (const GpuScene::Pulled::Chunk& c : out.chunks) {
+    packChunk(v, first, size_t(c.count), texels, pack, data, ids);
+    glBindBuffer(GL_TEXTURE_BUFFER, c.data_buffer);
+    glBufferSubData(GL_TEXTURE_BUFFER, 0, GLsizeiptr(data.size() * sizeof(float)), data.data());
+    glBindBuffer(GL_TEXTURE_BUFFER, c.id_buffer);
+    glBufferSubData(GL_TEXTURE_BUFFER, 0, GLsizeiptr(ids.size() * sizeof(std::uint32_t)), ids.data());
+    first += size_t(c.count);
+  }
+  glBindBuffer(GL_TEXTURE_BUFFER, 0);
 }
 
-// Point: (centre, radius), colour.
-void uploadPoints(GpuScene::Pulled& b, const std::vector<PointInstance>& v) {
-  uploadPulled(b, v, 2, [](const PointInstance& p, float* d) {
-    std::copy(p.center, p.center + 3, d);
-    d[3] = p.radius;
-    std::copy(p.color, p.color + 4, d + 4);
-    return p.id;
-  });
+// Line: (a, width), (b, 0), colour.
+constexpr int kLineTexels = 3;
+std::uint32_t packLine(const LineInstance& l, float* d) {
+  std::copy(l.a, l.a + 3, d);
+  d[3] = l.width;
+  std::copy(l.b, l.b + 3, d + 4);
+  std::copy(l.color, l.color + 4, d + 8);
+  return l.id;
 }
+void uploadLines(GpuScene::Pulled& b, const std::vector<LineInstance>& v) { uploadPulled(b, v, kLineTexels, packLine); }
+
+// Point: (centre, radius), colour.
+constexpr int kPointTexels = 2;
+std::uint32_t packPoint(const PointInstance& p, float* d) {
+  std::copy(p.center, p.center + 3, d);
+  d[3] = p.radius;
+  std::copy(p.color, p.color + 4, d + 4);
+  return p.id;
+}
+void uploadPoints(GpuScene::Pulled& b, const std::vector<PointInstance>& v) { uploadPulled(b, v, kPointTexels, packPoint); }
 
 void release(GpuScene::Pulled& b) {
   for (auto& c : b.chunks) {
@@ -271,6 +302,44 @@ void GpuScene::updateOpaque(size_t first, const std::vector<TriangleVertex>& ver
   glBufferSubData(GL_ARRAY_BUFFER, GLintptr(first * sizeof(TriangleVertex)),
                   GLsizeiptr(vertices.size() * sizeof(TriangleVertex)), vertices.data());
   glBindBuffer(GL_ARRAY_BUFFER, 0);
+}
+
+bool GpuScene::replaceTriangles(Buffer& buffer, const std::vector<TriangleVertex>& vertices) {
+  if (vertices.size() != size_t(buffer.count)) return false;
+  if (vertices.empty()) return true;
+  glBindBuffer(GL_ARRAY_BUFFER, buffer.vbo);
+  glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(vertices.size() * sizeof(TriangleVertex)), vertices.data());
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  bound(buffer, vertices);
+  return true;
+}
+
+bool GpuScene::replaceLines(Pulled& buffer, const std::vector<LineInstance>& lines) {
+  if (lines.size() != size_t(buffer.count)) return false;
+  replacePulled(buffer, lines, kLineTexels, packLine);
+  return true;
+}
+
+bool GpuScene::replacePoints(Pulled& buffer, const std::vector<PointInstance>& points) {
+  if (points.size() != size_t(buffer.count)) return false;
+  replacePulled(buffer, points, kPointTexels, packPoint);
+  return true;
+}
+
+bool GpuScene::replace(const Scene& scene) {
+  // Every count first: a scene of another structure changes nothing here.
+  if (scene.opaque.size() != size_t(opaque.count) || scene.translucent.size() != size_t(translucent.count) ||
+      scene.lines.size() != size_t(lines.count) || scene.points.size() != size_t(points.count) ||
+      scene.xray_lines.size() != size_t(xray_lines.count) || scene.xray_points.size() != size_t(xray_points.count) ||
+      !scene.decals.empty() || decals.count != 0)
+    return false;
+  replaceTriangles(opaque, scene.opaque);
+  replaceTriangles(translucent, scene.translucent);
+  replaceLines(lines, scene.lines);
+  replacePoints(points, scene.points);
+  replaceLines(xray_lines, scene.xray_lines);
+  replacePoints(xray_points, scene.xray_points);
+  return true;
 }
 
 GpuScene::~GpuScene() {

@@ -58,6 +58,17 @@ public:
   // viewer recolours a hovered face without uploading the scene again). The range must lie
   // within the scene's opaque vertices; the context that made the buffers must be current.
   void updateOpaque(size_t first, const std::vector<TriangleVertex>& vertices);
+  // Replace every vertex or instance of one of this scene's buffers in place (glBufferSubData,
+  // no new buffers; the bounding box follows): `buffer` is opaque or translucent, lines or
+  // xray_lines, points or xray_points. False, and nothing changed, when the count differs from
+  // the buffer's. The context that made the buffers must be current.
+  bool replaceTriangles(Buffer& buffer, const std::vector<TriangleVertex>& vertices);
+  bool replaceLines(Pulled& buffer, const std::vector<LineInstance>& lines);
+  bool replacePoints(Pulled& buffer, const std::vector<PointInstance>& points);
+  // Makes these buffers what GpuScene(scene) would make, in place, when `scene` has the same
+  // structure as the scene they hold (as many vertices and instances in every buffer, no decals):
+  // the dual view during an origin drag. False, and nothing changed, otherwise.
+  bool replace(const Scene& scene);
   Pulled lines, points, xray_lines, xray_points;
   std::vector<std::pair<int, int>> decal_ranges;  // (first vertex, count) per decal
 };

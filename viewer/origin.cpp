@@ -62,12 +62,22 @@ void Viewer::requestOrigin(std::optional<Vec3> origin_in_file) {
     applyOrigin(computeOrigin(r));
     return;
   }
-  // Large models: the worker builds the scenes too; the frame only swaps and uploads.
+  // Large models: the worker builds the dual scene too; the frame only swaps and uploads. The
+  // FPO counts (about as much work again) wait until the drag rests (pairCounts).
   r.scenes = settings_.display;
+  r.counts = false;
   origin_job_.submit(std::move(r));
 }
 
 void Viewer::pollOrigin() {
+  if (std::optional<CountsOutcome> c = origin_job_.takeCounts()) {
+    // Counts for a model since replaced (by a later step, a load) are dropped.
+    if (c->request.generation == model_gen_ && gripperKey(c->request.gripper) == gripperKey(gripper_)) {
+      pair_counts_ = c->counts;
+      pair_counts_gen_ = model_gen_;
+      pair_counts_gripper_ = gripperKey(c->request.gripper);
+    }
+  }
   if (std::optional<OriginOutcome> out = origin_job_.take()) {
     // Outcomes for an older model (a load or a rebuild came in between) are dropped.
     if (out->request.base == origin_base_ && out->request.serial > origin_applied_serial_) applyOrigin(std::move(*out));
@@ -92,9 +102,10 @@ void Viewer::applyOrigin(OriginOutcome out) {
   const Vec3 shift = model_->frame.toModel(out.model->frame.origin_in_file);
   model_options_.origin_in_file = out.request.origin_in_file;
   model_ = std::move(out.model);
+  ++model_gen_;
   if (out.counts) {
     pair_counts_ = out.counts;
-    pair_counts_model_ = model_.get();
+    pair_counts_gen_ = model_gen_;
     pair_counts_gripper_ = gripperKey(out.request.gripper);
   }  // else the last counts stay shown, marked as updating, until the latest origin's land
   // The plan was made with the old signs (FPO_d, (7.1.10)): it is dropped, as for a new model;
@@ -120,16 +131,27 @@ void Viewer::applyOrigin(OriginOutcome out) {
   }
 }
 
-const PairSetCounts* Viewer::pairCounts() {
+bool Viewer::pairCountsFresh() const {
+  return model_ && pair_counts_ && pair_counts_gen_ == model_gen_ && pair_counts_gripper_ == gripperKey(gripper_);
+}
+
+const PairSetCounts* Viewer::pairCounts(bool now) {
   if (!model_) return nullptr;
+  if (pairCountsFresh()) return &*pair_counts_;
   const std::vector<double> g = gripperKey(gripper_);
-  if (pair_counts_ && pair_counts_model_ == model_.get() && pair_counts_gripper_ == g) return &*pair_counts_;
-  // A drag's worker brings the latest origin's counts with its last outcome: meanwhile the
-  // last ones stay (the panel marks them as updating) instead of stalling the frame.
-  if (pair_counts_ && pair_counts_gripper_ == g && origin_job_.busy()) return &*pair_counts_;
+  // A drag on a large model: the last counts stay (the panel marks them as updating) instead
+  // of stalling the frame or the drag's next step; the worker counts the shown model once no
+  // origin step waits for it.
+  if (!now && pair_counts_ && pair_counts_gripper_ == g && model_->faces.size() >= kOriginSyncFaces) {
+    if (!origin_job_.originBusy() && counts_asked_gen_ != model_gen_) {
+      origin_job_.submitCounts({model_, gripper_, model_gen_});
+      counts_asked_gen_ = model_gen_;
+    }
+    return &*pair_counts_;
+  }
   // Only when the model, its origin or the gripper changed: suitablePairs is O(faces) but not free.
   pair_counts_ = countPairSets(*model_, gripper_);
-  pair_counts_model_ = model_.get();
+  pair_counts_gen_ = model_gen_;
   pair_counts_gripper_ = g;
   return &*pair_counts_;
 }
@@ -154,7 +176,15 @@ bool Viewer::nearOriginHandle(double x, double y) const {
   return p && std::hypot(x - (*p)[0], y - (*p)[1]) <= kHandleRadius * ui_scale_ + 3;
 }
 
+void Viewer::prepareOriginDrag() {
+  if (origin_prepared_ || !origin_base_ || origin_base_->faces.size() < kOriginSyncFaces) return;
+  origin_job_.prepare(origin_base_);
+  origin_prepared_ = true;
+}
+
 void Viewer::startOriginDrag(double x, double y) {
+  origin_prepared_ = false;  // asked again: a typed origin in between drops what was asked
+  prepareOriginDrag();
   const render::Camera c = camera(0);
   const auto& r = views_[0].rect;
   const Eigen::Matrix4f V = c.view();
@@ -210,6 +240,7 @@ void Viewer::drawOriginHandle() {
   dl->AddLine(ImVec2(c.x + rad - 3, c.y), ImVec2(c.x + rad + 4, c.y), ring, 2.0f);
   dl->AddLine(ImVec2(c.x, c.y - rad - 4), ImVec2(c.x, c.y - rad + 3), ring, 2.0f);
   dl->AddLine(ImVec2(c.x, c.y + rad - 3), ImVec2(c.x, c.y + rad + 4), ring, 2.0f);
+  if (hot) prepareOriginDrag();  // the copies a drag needs, made while the cursor is on the handle
   if (hot && !active) ImGui::SetTooltip("dualization origin: drag to move it (Shift: along one axis)");
 }
 

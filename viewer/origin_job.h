@@ -33,6 +33,19 @@ struct OriginRequest {
   // depend on the origin (it translates with the model frame), so the viewer keeps it.
   std::optional<DisplayToggles> scenes;
   long long serial = 0;                   // the caller's count, to tell outcomes apart
+  // False: no FPO counts (a drag: they follow when it rests, OriginJob::submitCounts).
+  bool counts = true;
+};
+// The FPO counts of one model, asked for on their own (the model shown once a drag rests).
+struct CountsRequest {
+  std::shared_ptr<const DualModel> model;
+  GripperParams gripper;
+  long long generation = 0;  // the caller's name for the model, to tell outcomes apart
+};
+struct CountsOutcome {
+  CountsRequest request;
+  PairSetCounts counts;
+  double ms = 0;
 };
 struct OriginOutcome {
   OriginRequest request;
@@ -48,10 +61,13 @@ struct OriginOutcome {
 
 // The work itself, on whichever thread calls it: a copy of the base (or `reuse`, a model made
 // from the same base that no one else holds, moved on in place: rounding then adds up by about
-// one ulp of the offsets per move), moveDualizationOrigin, the dual scene when requested, and
-// suitablePairs unless `skip_counts` returns true when asked (after the scene).
+// one ulp of the offsets per move), moveDualizationOrigin, the dual scene when requested
+// (written into `scene_storage` when given, a scene no one else holds: render::buildDualScene
+// into its storage), and suitablePairs unless `skip_counts` returns true when asked (after
+// the scene).
 OriginOutcome computeOrigin(const OriginRequest& request, std::shared_ptr<DualModel> reuse = nullptr,
-                            const std::function<bool()>& skip_counts = {});
+                            const std::function<bool()>& skip_counts = {},
+                            std::shared_ptr<render::Scene> scene_storage = nullptr);
 
 class OriginJob {
 public:
@@ -63,10 +79,19 @@ public:
   OriginJob& operator=(const OriginJob&) = delete;
 
   void submit(OriginRequest request);  // replaces a request not yet started
-  void cancel();                       // drops the waiting request and any finished outcome
+  void cancel();                       // drops the waiting requests and any finished outcomes
   // The newest finished outcome not taken yet (an older one is dropped when a newer lands).
   std::optional<OriginOutcome> take();
-  bool busy() const;                   // a request waits, is being computed or is not taken yet
+  // Copies `base` ahead of a drag while nothing else waits, until two copies no one holds are
+  // ready (a copy of a 100 k-face model takes longer than a dual scene: a drag that had to
+  // wait for them would start half a second late, and once more at its second and third step).
+  void prepare(std::shared_ptr<const DualModel> base);
+  // Counts on their own, after any origin request (which goes first); replaces one not started.
+  void submitCounts(CountsRequest request);
+  std::optional<CountsOutcome> takeCounts();
+  // A request of either kind waits, is being computed or its outcome is not taken yet.
+  bool busy() const;
+  bool originBusy() const;             // the same for origin requests only (copies included)
 
 private:
   void loop(std::stop_token stop);
@@ -74,12 +99,18 @@ private:
   std::condition_variable_any wake_;
   std::optional<OriginRequest> waiting_;
   std::optional<OriginOutcome> done_;
-  bool working_ = false;
+  std::optional<CountsRequest> counts_waiting_;
+  std::optional<CountsOutcome> counts_done_;
+  std::shared_ptr<const DualModel> prepare_;
+  bool working_ = false, counting_ = false;
   struct Pooled {
     std::shared_ptr<const DualModel> base;
     std::shared_ptr<DualModel> model;
   };
   std::vector<Pooled> pool_;  // the worker's own models (only the worker thread touches it)
+  // Its dual scenes: one the window has let go of (it swaps the storage of the scene it showed
+  // into the one it takes) is written again in place, without allocating.
+  std::vector<std::shared_ptr<render::Scene>> scene_pool_;
   int nice_;
   std::jthread thread_;  // last: it starts after the members it reads exist
 };

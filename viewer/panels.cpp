@@ -768,7 +768,7 @@ void Viewer::panelOrigin() {
   if (m.frame.origin_shift > 0)
     ImGui::TextColored(kDim, "centroid too close to a face plane: moved %.3g %s", m.frame.origin_shift, settings_.unit.c_str());
   if (const PairSetCounts* c = pairCounts())
-    ImGui::Text("FPO_ch %lld  FPO_d %lld  FPO_s %lld%s", c->ch, c->d, c->s, pair_counts_model_ == &m ? "" : " (updating)");
+    ImGui::Text("FPO_ch %lld  FPO_d %lld  FPO_s %lld%s", c->ch, c->d, c->s, pairCountsFresh() ? "" : " (updating)");
   glossaryHover({"FPO_ch", "FPO_d", "FPO_s"});
   if (signs_model_ != &m) {
     plus_signs_ = 0;

@@ -369,7 +369,7 @@ void Viewer::runCommand(const ScriptCommand& c) {
     const Vec3 o = model_->frame.origin_in_file;
     int plus = 0;
     for (const Face& f : model_->faces) plus += f.sign > 0;
-    const PairSetCounts* n = pairCounts();
+    const PairSetCounts* n = pairCounts(true);
     std::printf("origin x=%.9g y=%.9g z=%.9g shift=%.9g plus=%d minus=%d ch=%lld d=%lld s=%lld\n", o.x(), o.y(), o.z(),
                 model_->frame.origin_shift, plus, int(model_->faces.size()) - plus, n->ch, n->d, n->s);
     std::fflush(stdout);

@@ -297,7 +297,9 @@ void Viewer::dropPlanAndTables() {
 
 void Viewer::setModel(std::shared_ptr<const DualModel> m) {
   model_ = std::move(m);
+  ++model_gen_;
   origin_base_ = model_;  // origin moves start from the model as built
+  origin_prepared_ = false;
   origin_job_.cancel();
   origin_drag_.reset();
   origin_message_.clear();
@@ -408,13 +410,15 @@ void Viewer::updatePose() {
 void Viewer::rebuildDualScene() {
   scenes_dirty_ = dual_only_ = false;
   const DisplayToggles& t = settings_.display;
-  if (prebuilt_dual_ && prebuilt_dual_model_ == model_ && prebuilt_dual_toggles_ == t) views_[1].scene = std::move(*prebuilt_dual_);
-  else views_[1].scene = render::buildDualScene(*model_, {}, dualSceneOptions(t));
+  // The worker's scene is swapped in: the shown one's storage goes back to it (origin_job.h).
+  if (prebuilt_dual_ && prebuilt_dual_model_ == model_ && prebuilt_dual_toggles_ == t) std::swap(views_[1].scene, *prebuilt_dual_);
+  else render::buildDualScene(views_[1].scene, *model_, {}, dualSceneOptions(t));
   prebuilt_dual_.reset();
   prebuilt_dual_model_.reset();
   if (!t.legend) views_[1].scene.legend.clear(), views_[1].scene.notes.clear();
   render::palette::applyScheme(views_[1].scene, settings_.palette);
-  views_[1].gpu = std::make_unique<render::GpuScene>(views_[1].scene);
+  // A drag's next origin has the same counts: its buffers are written over in place.
+  if (!views_[1].gpu || !views_[1].gpu->replace(views_[1].scene)) views_[1].gpu = std::make_unique<render::GpuScene>(views_[1].scene);
   views_[1].legend_size = views_[1].scene.legend.size();
   ++scene_gen_;
   labels_need_ids_ = false;

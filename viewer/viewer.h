@@ -125,7 +125,11 @@ private:
   bool setPlaneMode(bool plane, std::string* why);
   void pollOrigin();                    // swaps in the worker's latest outcome
   void applyOrigin(OriginOutcome out);  // the swap (or the refusal's line)
-  const PairSetCounts* pairCounts();    // FPO counts of the shown model, computed once per change
+  // FPO counts of the shown model, computed once per change. On a large model whose origin was
+  // dragged the last counts stay (pairCountsFresh false) while the worker counts, asked for once
+  // no origin step waits (the drag rests or ended); `now`: computed here if not fresh.
+  const PairSetCounts* pairCounts(bool now = false);
+  bool pairCountsFresh() const;
   std::optional<std::array<double, 2>> originOnScreen() const;  // window coordinates, in the real view
   bool nearOriginHandle(double x, double y) const;
   void startOriginDrag(double x, double y);
@@ -293,7 +297,10 @@ private:
   double origin_last_ms_ = 0;           // the last re-dualization (with scenes when on the worker)
   std::string origin_message_;          // the last refusal, in the mesh unit
   std::optional<PairSetCounts> pair_counts_;
-  const DualModel* pair_counts_model_ = nullptr;
+  // Models are told apart by generation, not address: the origin worker moves a model no one
+  // holds on to another origin in place (origin_job.h).
+  long long model_gen_ = 0;             // incremented whenever model_ changes
+  long long pair_counts_gen_ = -1, counts_asked_gen_ = -1;
   std::vector<double> pair_counts_gripper_;
   struct OriginDrag {
     std::array<double, 2> press{};      // window coordinates
@@ -303,6 +310,10 @@ private:
     Vec3 last = Vec3::Constant(std::nan(""));
   };
   std::optional<OriginDrag> origin_drag_;
+  // A large model's copies for the drag are asked of the worker once the handle is hovered or
+  // pressed (OriginJob::prepare); once per model as built.
+  bool origin_prepared_ = false;
+  void prepareOriginDrag();
   // While the origin is dragged on a large model the real view keeps its scene, buffers and
   // pixels (its geometry only translates with the model frame) and only the dual scene is
   // swapped in: the real scene stays in the model frame it was built in, where the current

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "core/dualization_origin.h"
+#include "core/suitable_pairs.h"
 #include "viewer/origin_job.h"
 
 namespace dg::viewer {
@@ -27,6 +28,7 @@ TEST(ViewerOriginJob, LatestRequestWinsAndMatchesTheWorkInPlace) {
   auto base = std::make_shared<const DualModel>(loadDualModel(kAssets + "fig12-comb.obj"));
   const GripperParams g = defaultGripper(base->diagonal);
   OriginJob job;
+  job.prepare(base);  // copies ahead, given way to by the requests below
   OriginRequest r{base, std::nullopt, "mm", g, DisplayToggles{}, 0};
   const int n = 40;
   for (int k = 1; k <= n; ++k) {
@@ -56,6 +58,51 @@ TEST(ViewerOriginJob, LatestRequestWinsAndMatchesTheWorkInPlace) {
   // Nothing older lands after it.
   std::this_thread::sleep_for(std::chrono::milliseconds(20));
   EXPECT_FALSE(job.take());
+}
+
+// A drag's steps come without FPO counts; the counts asked for on their own afterwards are a
+// full rebuild's at that origin (core/suitable_pairs.h on a model loaded with it), and come back
+// with the caller's generation; a dual scene written into the worker's reused storage equals a
+// fresh build for each step's origin.
+TEST(ViewerOriginJob, DragStepsWithoutCountsThenCountsOnTheirOwn) {
+  const std::string path = kAssets + "fig12-comb.obj";
+  auto base = std::make_shared<const DualModel>(loadDualModel(path));
+  const GripperParams g = defaultGripper(base->diagonal);
+  OriginJob job;
+  OriginRequest r{base, std::nullopt, "mm", g, DisplayToggles{}, 0};
+  r.counts = false;
+  std::optional<OriginOutcome> out;
+  for (int k = 1; k <= 4; ++k) {
+    r.serial = k;
+    r.origin_in_file = base->frame.centroid_in_file + Vec3(0.003 * k, -0.002 * k, 0.001 * k) * base->diagonal;
+    job.submit(r);
+    out = waitFor(job, k);  // each step taken before the next: the worker reuses its scenes
+    ASSERT_TRUE(out && out->model) << (out ? out->error : "no outcome");
+    EXPECT_FALSE(out->counts);
+    ASSERT_TRUE(out->dual_scene);
+    const render::Scene fresh = render::buildDualScene(*out->model, {}, dualSceneOptions(DisplayToggles{}));
+    ASSERT_EQ(out->dual_scene->points.size(), fresh.points.size());
+    for (size_t i = 0; i < fresh.points.size(); ++i)
+      for (int j = 0; j < 3; ++j) EXPECT_EQ(out->dual_scene->points[i].center[j], fresh.points[i].center[j]);
+    ASSERT_EQ(out->dual_scene->translucent.size(), fresh.translucent.size());
+    EXPECT_EQ(out->dual_scene->labels.size(), fresh.labels.size());
+  }
+  job.submitCounts({out->model, g, 77});
+  std::optional<CountsOutcome> c;
+  for (int i = 0; i < 4000 && !c; ++i) {
+    c = job.takeCounts();
+    if (!c) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->request.generation, 77);
+  EXPECT_FALSE(c->request.model) << "the worker keeps no hold on the counted model";
+  ModelOptions opt;
+  opt.origin_in_file = r.origin_in_file;
+  const SuitablePairs fpo = suitablePairs(loadDualModel(path, opt), g);
+  EXPECT_EQ(c->counts.ch, fpo.ch);
+  EXPECT_EQ(c->counts.d, fpo.d);
+  EXPECT_EQ(c->counts.s, fpo.s);
+  EXPECT_FALSE(job.busy());
 }
 
 TEST(ViewerOriginJob, RefusalComesBackWithItsUnit) {
