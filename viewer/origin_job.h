@@ -1,9 +1,10 @@
 #pragma once
 // Moving the dualization origin off the UI thread (§3.2, core/dualization_origin.h): one worker
 // thread re-dualizes a copy of the model for the requested origin, counts the suitable pairs by
-// FPO set and, when asked, builds the real and dual scenes, so that the UI thread only swaps
-// the model in and uploads. While it works, newer requests replace the waiting one: the latest
-// request wins and the ones in between are never computed (a drag sends one per frame).
+// FPO set unless told not to and, when asked, builds the dual scene, so that the UI thread only
+// swaps the model in and uploads. While it works, newer requests replace the waiting one: the
+// latest request wins and the ones in between are never computed (a drag sends one per frame).
+// The same thread counts a model's FPO sets on their own and copies a model ahead of a drag.
 #include <array>
 #include <condition_variable>
 #include <functional>
@@ -89,7 +90,8 @@ public:
   // Counts on their own, after any origin request (which goes first); replaces one not started.
   void submitCounts(CountsRequest request);
   std::optional<CountsOutcome> takeCounts();
-  // A request of either kind waits, is being computed or its outcome is not taken yet.
+  // A request of either kind waits, is being computed or its outcome is not taken yet, or
+  // copies are being made.
   bool busy() const;
   bool originBusy() const;             // the same for origin requests only (copies included)
 
