@@ -125,8 +125,13 @@ void OriginJob::loop(std::stop_token stop) {
         for (const Pooled& p : pool_) free += p.model.use_count() == 1;
         if (free >= 2 || pool_.size() >= 3 || waiting_ || stop.stop_requested()) break;
         lock.unlock();
-        auto copy = std::make_shared<DualModel>(*base);
+        std::shared_ptr<DualModel> copy;
+        try {
+          copy = std::make_shared<DualModel>(*base);
+        } catch (const std::exception&) {
+        }  // out of memory: the drag's steps copy as they need (and say so if they cannot)
         lock.lock();
+        if (!copy) break;
         pool_.push_back({base, std::move(copy)});
       }
       if (waiting_ && !prepare_) prepare_ = base;  // the rest once the request is done
@@ -140,12 +145,18 @@ void OriginJob::loop(std::stop_token stop) {
       counting_ = true;
       lock.unlock();
       const auto t0 = std::chrono::steady_clock::now();
-      CountsOutcome out{c, countPairSets(*c.model, c.gripper), 0};
-      out.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-      out.request.model.reset();  // the model goes back to whoever holds it (the pool may reuse it)
+      std::optional<CountsOutcome> out;
+      try {
+        out = CountsOutcome{c, countPairSets(*c.model, c.gripper), 0};
+        out->ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        out->request.model.reset();  // the model goes back to whoever holds it (the pool may reuse it)
+      } catch (const std::exception&) {
+        out.reset();  // the panel keeps the last counts; pairCounts(true) says why
+      }
+      c.model.reset();
       lock.lock();
       counting_ = false;
-      counts_done_ = std::move(out);
+      if (out) counts_done_ = std::move(out);
       continue;
     }
     OriginRequest r = std::move(*waiting_);
