@@ -8,6 +8,8 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numbers>
 
@@ -78,7 +80,11 @@ void Viewer::pollOrigin() {
       pair_counts_gripper_ = gripperKey(c->request.gripper);
     }
   }
-  if (std::optional<OriginOutcome> out = origin_job_.take()) {
+  // While the handle is dragged, the frame waits for the step in work, at most as long as the
+  // last step took and never over 100 ms: each frame then shows the dual of the handle's last
+  // position instead of every other frame (the worker's step and a frame take about as long).
+  const auto wait = std::chrono::milliseconds(origin_drag_ ? std::clamp(std::lround(origin_last_ms_), 0L, 100L) : 0L);
+  if (std::optional<OriginOutcome> out = wait.count() > 0 ? origin_job_.takeWithin(wait) : origin_job_.take()) {
     // Outcomes for an older model (a load or a rebuild came in between) are dropped.
     if (out->request.base == origin_base_ && out->request.serial > origin_applied_serial_) applyOrigin(std::move(*out));
   }

@@ -95,6 +95,14 @@ bool OriginJob::originBusy() const {
   return working_ || waiting_.has_value() || done_.has_value();
 }
 
+std::optional<OriginOutcome> OriginJob::takeWithin(std::chrono::milliseconds limit) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  landed_.wait_for(lock, limit, [&] { return done_.has_value() || !(computing_origin_ || waiting_.has_value()); });
+  std::optional<OriginOutcome> out = std::move(done_);
+  done_.reset();
+  return out;
+}
+
 std::optional<OriginOutcome> OriginJob::take() {
   std::lock_guard<std::mutex> lock(mutex_);
   std::optional<OriginOutcome> out = std::move(done_);
@@ -161,7 +169,7 @@ void OriginJob::loop(std::stop_token stop) {
     }
     OriginRequest r = std::move(*waiting_);
     waiting_.reset();
-    working_ = true;
+    working_ = computing_origin_ = true;
     lock.unlock();
     // The models this worker made for the same base that nobody holds now (the UI swapped past
     // them) are moved on in place; the pool keeps at most three (shown, in transit, in work).
@@ -190,9 +198,10 @@ void OriginJob::loop(std::stop_token stop) {
     }, std::move(scene));
     if (out.model && !reuse) pool_.push_back({r.base, std::const_pointer_cast<DualModel>(out.model)});
     lock.lock();
-    working_ = false;
+    working_ = computing_origin_ = false;
     // A request cancelled meanwhile still lands; the caller tells outcomes apart by serial.
     done_ = std::move(out);
+    landed_.notify_all();
   }
 }
 

@@ -6,6 +6,7 @@
 // latest request wins and the ones in between are never computed (a drag sends one per frame).
 // The same thread counts a model's FPO sets on their own and copies a model ahead of a drag.
 #include <array>
+#include <chrono>
 #include <condition_variable>
 #include <functional>
 #include <memory>
@@ -83,6 +84,10 @@ public:
   void cancel();                       // drops the waiting requests and any finished outcomes
   // The newest finished outcome not taken yet (an older one is dropped when a newer lands).
   std::optional<OriginOutcome> take();
+  // The same, first waiting up to `limit` while an origin request waits or is being computed
+  // (not for copies or counts): a drag's frame shows the step it sent last frame when that
+  // lands in time. Returns at once when nothing is in flight.
+  std::optional<OriginOutcome> takeWithin(std::chrono::milliseconds limit);
   // Copies `base` ahead of a drag while nothing else waits, until two copies no one holds are
   // ready (a copy of a 100 k-face model takes longer than a dual scene: a drag that had to
   // wait for them would start half a second late, and once more at its second and third step).
@@ -99,6 +104,8 @@ private:
   void loop(std::stop_token stop);
   mutable std::mutex mutex_;
   std::condition_variable_any wake_;
+  std::condition_variable_any landed_;  // an origin outcome is done (takeWithin)
+  bool computing_origin_ = false;       // an origin request is in work (not copies, not counts)
   std::optional<OriginRequest> waiting_;
   std::optional<OriginOutcome> done_;
   std::optional<CountsRequest> counts_waiting_;

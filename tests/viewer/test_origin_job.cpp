@@ -118,5 +118,25 @@ TEST(ViewerOriginJob, RefusalComesBackWithItsUnit) {
   EXPECT_NE(out->error.find(" cm"), std::string::npos) << out->error;
 }
 
+TEST(ViewerOriginJob, TakeWithinWaitsForTheStepInWorkAndNotWhenThereIsNone) {
+  const auto base = std::make_shared<const DualModel>(loadDualModel(kAssets + "fig1-offcentre-notch.obj"));
+  OriginJob job;
+  // Nothing in flight: no wait, nothing taken (a generous bound: the limit is a minute).
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_FALSE(job.takeWithin(std::chrono::minutes(1)).has_value());
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(20));
+  // A request sent: its outcome is taken by the wait, whatever the worker's speed.
+  const Vec3 at = base->frame.centroid_in_file + Vec3(0.01, 0.005, 0) * base->diagonal;
+  OriginRequest r{base, at, "mm", defaultGripper(base->diagonal), std::nullopt, 1};
+  r.counts = false;
+  job.submit(r);
+  const std::optional<OriginOutcome> out = job.takeWithin(std::chrono::minutes(1));
+  ASSERT_TRUE(out.has_value());
+  EXPECT_EQ(out->request.serial, 1);
+  ASSERT_TRUE(out->model) << out->error;
+  EXPECT_LT((out->model->frame.origin_in_file - at).norm(), 1e-12 * base->diagonal);
+  EXPECT_FALSE(job.take().has_value());  // taken once
+}
+
 }  // namespace
 }  // namespace dg::viewer
