@@ -456,6 +456,8 @@ struct Renderer::Impl {
   GLuint oit_fbo = 0, oit_accum = 0, oit_weight = 0, oit_depth = 0;
   GLuint resolve_fbo = 0, resolve_color = 0;
   GLuint id_fbo = 0, id_color = 0, id_depth = 0;
+  std::vector<std::uint32_t> id_readback;  // the ID image as read, bottom row first
+  std::vector<std::uint8_t> color_readback;  // the colour image as read, bottom row first
 
   Impl() {
     glGenVertexArrays(1, &empty_vao);
@@ -1017,7 +1019,10 @@ Frame Renderer::render(const std::vector<ViewDraw>& views, const FrameOptions& o
   auto readIds = [&] {
     frame.ids.width = o.width;
     frame.ids.height = o.height;
-    std::vector<std::uint32_t> raw(size_t(o.width) * o.height);
+    // Read into the renderer's own buffer, kept between frames: a fresh one of 4 bytes a pixel
+    // costs its page faults every frame (7 ms at 1600 × 900 on a virtual machine).
+    std::vector<std::uint32_t>& raw = m.id_readback;
+    raw.resize(size_t(o.width) * o.height);
     glReadPixels(0, 0, o.width, o.height, GL_RED_INTEGER, GL_UNSIGNED_INT, raw.data());
     frame.ids.ids.resize(raw.size());
     for (int y = 0; y < o.height; ++y)
@@ -1119,7 +1124,8 @@ Frame Renderer::render(const std::vector<ViewDraw>& views, const FrameOptions& o
   m.mark("resolve");
   if (o.read_color) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, m.resolve_fbo);
-    std::vector<std::uint8_t> raw(size_t(o.width) * o.height * 4);
+    std::vector<std::uint8_t>& raw = m.color_readback;  // kept between frames, as the ids'
+    raw.resize(size_t(o.width) * o.height * 4);
     glReadPixels(0, 0, o.width, o.height, GL_RGBA, GL_UNSIGNED_BYTE, raw.data());
     frame.color.width = o.width;
     frame.color.height = o.height;
