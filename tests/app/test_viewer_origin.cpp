@@ -19,6 +19,7 @@
 #include "core/dual_model.h"
 #include "core/gripper.h"
 #include "core/mesh.h"
+#include "core/mesh_factory.h"
 #include "core/suitable_pairs.h"
 
 namespace dg::test {
@@ -131,27 +132,10 @@ TEST_F(ViewerWindow, OriginAcrossAFacePlaneFlipsItsSign) {
   EXPECT_LT(x_max, 400 + (kW - 400) / 2);  // left of the split (sidebar 400, split at half)
 }
 
-// A UV sphere of radius 50 whose ripple makes nearly every triangle its own face (as
-// bench_viewer's): 100 × 50 cells, about 9 800 faces, above the viewer's 5 000-face limit for
-// re-dualizing on the UI thread.
+// The rippled sphere (tests/core/mesh_factory.h) of 100 × 50 cells: about 9 800 faces, above
+// the viewer's 5 000-face limit for re-dualizing on the UI thread.
 void writeRippledSphere(const std::string& path, int nu, int nv) {
-  auto point = [&](int i, int j) {
-    const double th = std::numbers::pi * j / nv, ph = 2 * std::numbers::pi * i / nu;
-    const double r = 50.0 * (1 + 0.002 * std::sin(7 * ph) * std::sin(5 * th));
-    return Vec3(r * std::sin(th) * std::cos(ph), r * std::cos(th), r * std::sin(th) * std::sin(ph));
-  };
-  TriangleMesh mesh;
-  auto tri = [&](const Vec3& a, const Vec3& b, const Vec3& c) {
-    const int first = int(mesh.positions.size());
-    mesh.positions.insert(mesh.positions.end(), {a, b, c});
-    mesh.triangles.push_back({first, first + 1, first + 2});
-  };
-  for (int j = 0; j < nv; ++j)
-    for (int i = 0; i < nu; ++i) {
-      if (j > 0) tri(point(i, j), point(i + 1, j + 1), point(i + 1, j));
-      if (j < nv - 1) tri(point(i, j), point(i, j + 1), point(i + 1, j + 1));
-    }
-  writeBinaryStl(mesh, path, "rippled sphere");
+  writeBinaryStl(test::rippledSphere(nu, nv), path, "rippled sphere");
 }
 
 TEST_F(ViewerWindow, OriginDragOnALargeModelKeepsTheRealViewAndRebuildsTheDual) {

@@ -1,8 +1,9 @@
 #pragma once
 // Small closed meshes built in code for tests: boxes, prisms over simple polygons (ear
-// clipping), convex hulls of random points. Triangles counter-clockwise seen from outside.
+// clipping), convex hulls of random points, UV spheres. Triangles counter-clockwise seen from outside.
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <vector>
 
@@ -128,6 +129,51 @@ inline Eigen::Matrix3d randomRotation(std::mt19937& rng) {
 inline std::vector<Vec2> fig1Outline(double e2, double e1, double z1, double X = 30, double Z = 20) {
   // Counter-clockwise in the (x, z) plane: start at (−X, −Z), along I (z = −Z) to (X, −Z) ...
   return {{-X, -Z}, {X, -Z}, {X, Z}, {e1, Z}, {e1, z1}, {e2, z1}, {e2, Z}, {-X, Z}};
+}
+
+// A UV sphere of `rings` latitude rings and `segments` points a ring, poles fanned, outward;
+// about 2·rings·segments triangles.
+inline TriangleMesh uvSphere(int rings, int segments, double radius = 1) {
+  TriangleMesh m;
+  m.positions.push_back(Vec3(0, 0, radius));
+  for (int r = 1; r < rings; ++r)
+    for (int s = 0; s < segments; ++s) {
+      const double th = std::numbers::pi * r / rings, ph = 2 * std::numbers::pi * s / segments;
+      m.positions.push_back(radius * Vec3(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)));
+    }
+  m.positions.push_back(Vec3(0, 0, -radius));
+  const int south = int(m.positions.size()) - 1;
+  auto at = [&](int r, int s) { return 1 + (r - 1) * segments + (s % segments); };
+  for (int s = 0; s < segments; ++s) m.triangles.push_back({0, at(1, s), at(1, s + 1)});
+  for (int r = 1; r + 1 < rings; ++r)
+    for (int s = 0; s < segments; ++s) {
+      m.triangles.push_back({at(r, s), at(r + 1, s), at(r + 1, s + 1)});
+      m.triangles.push_back({at(r, s), at(r + 1, s + 1), at(r, s + 1)});
+    }
+  for (int s = 0; s < segments; ++s) m.triangles.push_back({south, at(rings - 1, s + 1), at(rings - 1, s)});
+  return m;
+}
+
+// A UV sphere of radius 50 with nu × nv cells (as bench_viewer's) whose small ripple makes
+// nearly every triangle its own face; triangle soup (three corners each), outward.
+inline TriangleMesh rippledSphere(int nu, int nv) {
+  auto point = [&](int i, int j) {
+    const double th = std::numbers::pi * j / nv, ph = 2 * std::numbers::pi * i / nu;
+    const double r = 50.0 * (1 + 0.002 * std::sin(7 * ph) * std::sin(5 * th));
+    return Vec3(r * std::sin(th) * std::cos(ph), r * std::cos(th), r * std::sin(th) * std::sin(ph));
+  };
+  TriangleMesh mesh;
+  auto tri = [&](const Vec3& a, const Vec3& b, const Vec3& c) {
+    const int first = int(mesh.positions.size());
+    mesh.positions.insert(mesh.positions.end(), {a, b, c});
+    mesh.triangles.push_back({first, first + 1, first + 2});
+  };
+  for (int j = 0; j < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      if (j > 0) tri(point(i, j), point(i + 1, j + 1), point(i + 1, j));
+      if (j < nv - 1) tri(point(i, j), point(i, j + 1), point(i + 1, j + 1));
+    }
+  return mesh;
 }
 
 }  // namespace dg::test

@@ -335,28 +335,6 @@ TEST(Topology, CapsFannedFromOneCentre) {
 
 namespace {
 
-// A UV sphere of `rings` latitude rings, 2·rings points each, poles fanned (outward).
-TriangleMesh uvSphereForLoad(int rings, double radius) {
-  const int per = 2 * rings;
-  TriangleMesh m;
-  m.positions.push_back(Vec3(0, 0, radius));
-  for (int r = 1; r < rings; ++r)
-    for (int s = 0; s < per; ++s) {
-      const double th = std::numbers::pi * r / rings, ph = 2 * std::numbers::pi * s / per;
-      m.positions.push_back(radius * Vec3(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)));
-    }
-  m.positions.push_back(Vec3(0, 0, -radius));
-  const int south = int(m.positions.size()) - 1;
-  auto at = [&](int r, int s) { return 1 + (r - 1) * per + (s % per); };
-  for (int s = 0; s < per; ++s) m.triangles.push_back({0, at(1, s), at(1, s + 1)});
-  for (int r = 1; r + 1 < rings; ++r)
-    for (int s = 0; s < per; ++s) {
-      m.triangles.push_back({at(r, s), at(r + 1, s), at(r + 1, s + 1)});
-      m.triangles.push_back({at(r, s), at(r + 1, s + 1), at(r, s + 1)});
-    }
-  for (int s = 0; s < per; ++s) m.triangles.push_back({south, at(rings - 1, s + 1), at(rings - 1, s)});
-  return m;
-}
 
 }  // namespace
 
@@ -367,7 +345,7 @@ TriangleMesh uvSphereForLoad(int rings, double radius) {
 TEST(DualModel, LoadDualModelMatchesLoadMeshThenBuild) {
   TempDir dir;
   const std::string clear = dir.file("sphere.stl").string();
-  writeBinaryStl(uvSphereForLoad(80, 50), clear);
+  writeBinaryStl(uvSphere(80, 160, 50), clear);
   const DualModel a = loadDualModel(clear), b = buildDualModel(loadMesh(clear));
   ASSERT_EQ(a.faces.size(), b.faces.size());
   ASSERT_GT(a.faces.size(), 1000u);
@@ -383,7 +361,7 @@ TEST(DualModel, LoadDualModelMatchesLoadMeshThenBuild) {
   EXPECT_EQ(a.hull.size(), b.hull.size());
   EXPECT_TRUE(a.self_intersection_checked);
 
-  TriangleMesh pierced = uvSphereForLoad(80, 50);
+  TriangleMesh pierced = uvSphere(80, 160, 50);
   pierced.positions[0] = Vec3(0, 0, -60);  // the north pole's fan now crosses the south cap
   const std::string bad = dir.file("pierced.stl").string();
   writeBinaryStl(pierced, bad);

@@ -25,27 +25,6 @@ TriangleMesh merged(TriangleMesh a, const TriangleMesh& b) {
   return a;
 }
 
-// UV sphere, closed, about 2·rings·segments triangles.
-TriangleMesh sphere(int rings, int segments) {
-  TriangleMesh m;
-  m.positions.push_back(Vec3(0, 0, 1));
-  for (int r = 1; r < rings; ++r)
-    for (int s = 0; s < segments; ++s) {
-      const double th = std::numbers::pi * r / rings, ph = 2 * std::numbers::pi * s / segments;
-      m.positions.push_back(Vec3(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)));
-    }
-  m.positions.push_back(Vec3(0, 0, -1));
-  const int south = int(m.positions.size()) - 1;
-  auto at = [&](int r, int s) { return 1 + (r - 1) * segments + (s % segments); };
-  for (int s = 0; s < segments; ++s) m.triangles.push_back({0, at(1, s), at(1, s + 1)});
-  for (int r = 1; r + 1 < rings; ++r)
-    for (int s = 0; s < segments; ++s) {
-      m.triangles.push_back({at(r, s), at(r + 1, s), at(r + 1, s + 1)});
-      m.triangles.push_back({at(r, s), at(r + 1, s + 1), at(r, s + 1)});
-    }
-  for (int s = 0; s < segments; ++s) m.triangles.push_back({south, at(rings - 1, s + 1), at(rings - 1, s)});
-  return m;
-}
 
 // A prism over the pentagram {5/2}: a closed 2-manifold whose side walls cross each other.
 TriangleMesh starPrism() {
@@ -99,7 +78,7 @@ std::optional<std::pair<int, int>> bruteForce(const TriangleMesh& m) {
 
 TEST(SelfIntersection, ClosedSolidsHaveNone) {
   EXPECT_FALSE(findSelfIntersection(box(Vec3(0, 0, 0), Vec3(1, 2, 3))));
-  EXPECT_FALSE(findSelfIntersection(sphere(40, 60)));
+  EXPECT_FALSE(findSelfIntersection(test::uvSphere(40, 60)));
   std::mt19937 rng(5);
   for (int i = 0; i < 10; ++i) EXPECT_FALSE(findSelfIntersection(dg::test::randomConvex(rng, 200)));
 }
@@ -179,9 +158,9 @@ TEST(SelfIntersection, PrepareMeshRefusesWithThePlace) {
 // The cost on a large mesh, printed (the README and BENCHMARKS quote it).
 TEST(SelfIntersection, MillionTriangleSphere) {
 #if defined(__SANITIZE_ADDRESS__)
-  const TriangleMesh m = sphere(100, 200);  // instrumented: a smaller sphere keeps the job short
+  const TriangleMesh m = test::uvSphere(100, 200);  // instrumented: a smaller sphere keeps the job short
 #else
-  const TriangleMesh m = sphere(500, 1000);  // ~1 M triangles
+  const TriangleMesh m = test::uvSphere(500, 1000);  // ~1 M triangles
 #endif
   const auto t0 = std::chrono::steady_clock::now();
   bool complete = false;

@@ -16,6 +16,7 @@
 #include "core/dualization_origin.h"
 #include "core/feature_names.h"
 #include "core/mesh.h"
+#include "core/mesh_factory.h"
 #include "render/ids.h"
 #include "render/model_scene.h"
 #include "render/palette.h"
@@ -29,29 +30,13 @@ namespace {
 
 const std::string kAssets = std::string(DUALGRASP_SOURCE_DIR) + "/assets/";
 
-// A UV sphere of radius 50 whose ripple makes nearly every triangle its own face: past the
-// 80-label cut, past the 3 000 edges beyond which only feature edges are drawn, with a polar
-// of many faces.
+// The rippled sphere (nearly every triangle its own face: past the 80-label cut, past the
+// 3 000 edges beyond which only feature edges are drawn, with a polar of many faces), written
+// to a temporary binary STL.
 std::string rippledSphere(int nu, int nv) {
   const std::string path = (std::filesystem::temp_directory_path() /
                             ("dg_dual_scene_update_" + std::to_string(::getpid()) + ".stl")).string();
-  auto point = [&](int i, int j) {
-    const double th = std::numbers::pi * j / nv, ph = 2 * std::numbers::pi * i / nu;
-    const double r = 50.0 * (1 + 0.002 * std::sin(7 * ph) * std::sin(5 * th));
-    return Vec3(r * std::sin(th) * std::cos(ph), r * std::cos(th), r * std::sin(th) * std::sin(ph));
-  };
-  TriangleMesh mesh;
-  auto tri = [&](const Vec3& a, const Vec3& b, const Vec3& c) {
-    const int first = int(mesh.positions.size());
-    mesh.positions.insert(mesh.positions.end(), {a, b, c});
-    mesh.triangles.push_back({first, first + 1, first + 2});
-  };
-  for (int j = 0; j < nv; ++j)
-    for (int i = 0; i < nu; ++i) {
-      if (j > 0) tri(point(i, j), point(i + 1, j + 1), point(i + 1, j));
-      if (j < nv - 1) tri(point(i, j), point(i, j + 1), point(i + 1, j + 1));
-    }
-  writeBinaryStl(mesh, path, "rippled sphere");
+  writeBinaryStl(test::rippledSphere(nu, nv), path, "rippled sphere");
   return path;
 }
 
